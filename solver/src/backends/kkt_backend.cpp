@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "qshape/solver/diagonal_sum_structure.hpp"
+
 namespace qshape::solver {
 
 KktBackend::~KktBackend() = default;
 
 BackendKind select_backend(const ConicProblem& problem) {
+  if (!diagonal_sum_mismatch(problem)) return BackendKind::diagonal_sum;
   const Index n = problem.num_variables();
   const Index p = problem.num_equalities();
   const Index m = problem.num_cone_rows();
@@ -40,6 +43,9 @@ std::unique_ptr<KktBackend> make_kkt_backend(BackendKind kind, const ConicProble
       break;
     case BackendKind::schur:
       backend = make_schur_backend(options);
+      break;
+    case BackendKind::diagonal_sum:
+      backend = make_diagonal_sum_backend(options);
       break;
     case BackendKind::custom:
       if (!options.custom_backend)

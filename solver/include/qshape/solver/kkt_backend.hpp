@@ -71,6 +71,7 @@ class KktBackend {
 };
 
 // Structural choice for BackendKind::automatic:
+//   diagonal_sum when the problem has the structure of diagonal_sum_structure.hpp;
 //   schur      when there are no equality rows or few (p <= n), few variables (n <= 2000) and the
 //              PSD cones hold most of the cone rows with a largest block of order >= 10
 //              (SDPA-form problems);
@@ -88,5 +89,8 @@ std::unique_ptr<KktBackend> make_dense_backend(const Options& options);
 std::unique_ptr<KktBackend> make_sparse_ldl_backend(const Options& options);
 // The SDPA/CSDP-style reduced Schur complement backend (solver/src/schur/).
 std::unique_ptr<KktBackend> make_schur_backend(const Options& options);
+// The structured backend of diagonal_sum_structure.hpp (solver/src/structured/); its analyze()
+// throws std::invalid_argument with the reason when the problem lacks that structure.
+std::unique_ptr<KktBackend> make_diagonal_sum_backend(const Options& options);
 
 }  // namespace qshape::solver

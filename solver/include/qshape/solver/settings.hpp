@@ -18,6 +18,8 @@ enum class BackendKind {
   dense,       // Eigen, dense LDL' of the full KKT matrix in NT-scaled variables (small problems)
   sparse_ldl,  // SuiteSparse AMD + LDL' of the sparse quasi-definite KKT matrix
   schur,       // SDPA/CSDP-style reduced Schur complement with dense Cholesky
+  diagonal_sum,  // one PSD block with diagonal-sum (Toeplitz) constraints: the reduced Q-filter
+                 // problem (diagonal_sum_structure.hpp)
   custom,      // Options::custom_backend builds it (e.g. a structured Q-filter backend)
 };
 

@@ -1,0 +1,36 @@
+#pragma once
+// The problem structure that BackendKind::diagonal_sum exploits: one PSD matrix X of order n
+// whose leading (n-1) x (n-1) block is constrained only through its diagonal sums. This is the
+// reduced form of the bounded-real LMI of an FIR filter (the KYP / autocorrelation structure of
+// Alkire & Vandenberghe 2002): for L = n - 1 and X = [Y, b; b', x_c],
+//
+//   sum_{i-j=k} Y_ij  (k = 0 .. L-1, "diagonal sums"),   x_c = X_{n-1,n-1} ("corner"),
+//   b_j = X_{n-1,j}   (j = 0 .. L-1, "border").
+//
+// Requirements, in the engine's standard form (problem.hpp):
+//   - the variables are exactly svec(X): num_variables() == svec_size(n);
+//   - cones[0] is psd(n), and its rows of G are -diag(d) with d > 0 (s_X = h_X + d .* x; d = 1
+//     and h_X = 0 in the natural formulation, other d after equilibration);
+//   - every other cone (nonnegative or second-order) has G rows that touch border and corner
+//     entries of svec(X) only (the last row of X);
+//   - every equality row of A is  tau * sum_{i-j=k, i,j < L} X_ij + alpha * x_c + f'b  for one
+//     diagonal k, with any of the three parts absent. In svec coordinates the diagonal part is
+//     the coefficient tau on each entry (j+k, j) of diagonal k = 0 and tau / sqrt(2) on the
+//     entries of diagonal k > 0, all L - k entries present.
+//   c, b and h are free.
+//
+// Each row is then a symmetric matrix in span{T_k, E_cc, border}, and the Schur complement of
+// the KKT system is the Gram matrix of these functionals in the NT metric, whose diagonal-sum
+// block is a 2-D autocorrelation of the scaling point (computed by FFT).
+#include <optional>
+#include <string>
+
+#include "qshape/solver/problem.hpp"
+
+namespace qshape::solver {
+
+// std::nullopt when `problem` has the structure above, else the first reason it does not
+// (naming the row or cone).
+std::optional<std::string> diagonal_sum_mismatch(const ConicProblem& problem);
+
+}  // namespace qshape::solver

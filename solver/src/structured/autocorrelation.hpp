@@ -1,0 +1,38 @@
+#pragma once
+// 2-D autocorrelation of a real matrix by FFT (FFTW), for the diagonal-sum Gram block:
+//   R(a, b) = sum_{j,q} V(j, q) V(j + a, q + b),   |a|, |b| <= L - 1,
+// from one zero-padded real-to-complex transform, |.|^2 and the inverse transform:
+// O(L^2 log L) instead of the O(L^4) sum. FFTW's planner is not thread-safe, so plans are made
+// and destroyed under one process-wide mutex; executing a plan on its own buffers is safe.
+#include <Eigen/Core>
+
+#include "qshape/solver/problem.hpp"
+
+namespace qshape::solver::detail {
+
+class Autocorrelation2d {
+ public:
+  explicit Autocorrelation2d(Index size);  // for L x L inputs
+  ~Autocorrelation2d();
+  Autocorrelation2d(const Autocorrelation2d&) = delete;
+  Autocorrelation2d& operator=(const Autocorrelation2d&) = delete;
+
+  // Computes R of the L x L matrix v; then lag(a, b) reads R(a, b), |a|, |b| < L.
+  void compute(const Eigen::Ref<const Eigen::MatrixXd>& v);
+  double lag(Index a, Index b) const {
+    const Index i = a >= 0 ? a : a + rows_;
+    const Index j = b >= 0 ? b : b + cols_;
+    return real_[static_cast<std::size_t>(i * cols_ + j)] * normalisation_;
+  }
+
+ private:
+  Index size_;
+  Index rows_, cols_;  // padded transform size (>= 2L - 1 each)
+  double normalisation_;
+  double* real_ = nullptr;   // rows_ x cols_, row-major (FFTW's order)
+  void* complex_ = nullptr;  // rows_ x (cols_ / 2 + 1) fftw_complex
+  void* forward_ = nullptr;  // fftw_plan
+  void* inverse_ = nullptr;
+};
+
+}  // namespace qshape::solver::detail

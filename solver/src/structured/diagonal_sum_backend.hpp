@@ -1,0 +1,60 @@
+#pragma once
+// BackendKind::diagonal_sum: the KKT solve for problems with the structure of
+// qshape/solver/diagonal_sum_structure.hpp, in O(L^3) per factorisation (L = order of the
+// leading block) instead of the O(L^6) of a generic dense Schur complement.
+//
+// Eliminating dx and the PSD block's dz from K0 (G_X = -diag(d), H_X(U) = V U V) leaves the
+// system in w = (dy, dz_E) (E: the rows of the other cones)
+//     (B~ H_X B~' + blockdiag(dd I, H_E + dd I)) w = B~ (H_X rx~ - rz_X) - (ry, rz_E),
+// with B~ = [A; G_E] diag(d)^{-1}; B~ H_X B~' = C Gamma C' for the rows' basis coordinates C and
+// the Gram matrix Gamma (diagonal_sum_gram.hpp). The E rows touch the border space only, so
+// their block Z = H_E + dd I + A_E Gamma_bb A_E' is block diagonal plus a term of rank <= L + 1:
+// it is factored directly when |E| <= L + 1 and by the Woodbury identity otherwise, so the cost
+// grows linearly in the number of cone rows. The equality block S = M_DD + dd I - U' Z^{-1} U
+// (U = A_E Kd') is factored by a dense Cholesky. Then
+//     dz_X = B~'w - rx~,   dx = -(rz_X + H_X dz_X) ./ d.
+// The PSD rows are solved exactly (no regularisation); the engine refines against K0.
+#include <optional>
+#include <vector>
+
+#include <Eigen/Cholesky>
+
+#include "qshape/solver/kkt_backend.hpp"
+#include "structured/diagonal_sum_gram.hpp"
+#include "structured/diagonal_sum_rows.hpp"
+
+namespace qshape::solver::detail {
+
+class DiagonalSumBackend final : public KktBackend {
+ public:
+  std::string_view name() const override { return "diagonal_sum"; }
+  void analyze(const ConicProblem& scaled_problem) override;
+  FactorStatus factor(const ConeScaling& scaling, const Regularization& reg) override;
+  void solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx, Vector& dy,
+             Vector& dz) override;
+  Regularization used_regularization() const override { return used_; }
+
+  // Which factorisation of the cone block Z the last factor() used.
+  enum class ConeBlockMethod { none, direct, woodbury };
+  ConeBlockMethod cone_block_method() const { return method_; }
+
+ private:
+  bool factor_with(const ConeScaling& scaling, double dual_regularization);
+  Vector apply_cone_block_inverse(const Vector& r) const;
+
+  std::optional<DiagonalSumRows> rows_;
+  std::optional<DiagonalSumGram> gram_;
+  Eigen::MatrixXd v_;  // NT scaling point of the PSD block
+  ConeBlockMethod method_ = ConeBlockMethod::none;
+  // Cone block: direct factor of Z, or the Woodbury pieces.
+  Eigen::LLT<Eigen::MatrixXd> z_factor_;
+  std::vector<Eigen::MatrixXd> cone_block_inverses_;  // (H_k + dd I)^{-1} per other cone
+  std::vector<Index> cone_block_offsets_;
+  Eigen::MatrixXd gram_border_factor_;              // L_g with Gamma_bb = L_g L_g'
+  Eigen::LLT<Eigen::MatrixXd> capacitance_factor_;  // I + L_g' A_E' De^{-1} A_E L_g
+  Eigen::MatrixXd coupling_;                        // U = A_E Kd', |E| x p
+  Eigen::LLT<Eigen::MatrixXd> schur_factor_;
+  Regularization used_;
+};
+
+}  // namespace qshape::solver::detail

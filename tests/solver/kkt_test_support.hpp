@@ -1,0 +1,30 @@
+#pragma once
+// Helpers of the KKT backend tests: random NT-like scalings, the dense K0 of kkt_backend.hpp built
+// from the scaling's own dense blocks (the reference every backend's solve is checked against),
+// and one factor-and-solve call.
+#include <random>
+
+#include "qshape/solver/cone_scaling.hpp"
+#include "qshape/solver/kkt_backend.hpp"
+#include "qshape/solver/problem.hpp"
+
+namespace qshape::solver::testing {
+
+Vector random_vector(std::mt19937& rng, Index n);
+
+// An NT-like scaling with random, moderately conditioned blocks in the engine's convention.
+ConeScaling random_scaling(const std::vector<ConeSpec>& cones, std::mt19937& rng);
+
+// K0 of kkt_backend.hpp with H from the scaling's dense blocks.
+Eigen::MatrixXd dense_k0(const ConicProblem& problem, const ConeScaling& scaling);
+
+struct KktSolve {
+  Vector dx, dy, dz;
+  Vector stacked() const;
+};
+
+// analyze, factor (REQUIREd not to fail) and one solve of the stacked right side r.
+KktSolve run_backend(KktBackend& backend, const ConicProblem& problem, const ConeScaling& scaling,
+                     const Regularization& reg, const Vector& r);
+
+}  // namespace qshape::solver::testing
