@@ -129,8 +129,11 @@ void register_solve_command(CLI::App& app, CommandContext& context) {
   const std::map<std::string, BackendKind> backends{{"auto", BackendKind::automatic},
                                                     {"sparse-ldl", BackendKind::sparse_ldl},
                                                     {"dense", BackendKind::dense},
-                                                    {"schur", BackendKind::schur}};
-  cmd->add_option("--backend", args->backend, "KKT backend: auto, sparse-ldl, dense or schur")
+                                                    {"schur", BackendKind::schur},
+                                                    {"diagonal-sum", BackendKind::diagonal_sum}};
+  cmd->add_option("--backend", args->backend,
+                  "KKT backend: auto, sparse-ldl, dense, schur or diagonal-sum (one PSD block "
+                  "with diagonal-sum constraints, see diagonal_sum_structure.hpp)")
       ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case));
   cmd->callback([args, tolerance, &context]() {
     args->tolerance_given = tolerance->count() > 0;

@@ -66,6 +66,7 @@ class PsdCone final : public Cone {
     w.R = ls * svd.matrixV() * l_inv_sqrt.asDiagonal();
     w.R_inv = l_inv_sqrt.asDiagonal() * svd.matrixU().transpose() * lz.transpose();
     w.V_inv = w.R_inv.transpose() * w.R_inv;
+    w.V = w.R * w.R.transpose();
     lambda = svec(Matrix(l.asDiagonal()));
     block = std::move(w);
     return true;
@@ -127,7 +128,7 @@ Matrix congruence_of(const PsdScaling& w, ScalingOperator op) {
     case ScalingOperator::W_inverse_transpose:
       return w.R_inv;
     case ScalingOperator::H:
-      return w.R * w.R.transpose();
+      return w.V.size() > 0 ? w.V : Matrix(w.R * w.R.transpose());
     case ScalingOperator::H_inverse:
       return w.V_inv;
   }
@@ -158,8 +159,12 @@ void apply_scaling(const PsdScaling& w, ScalingOperator op, ConstVectorRef in, V
       Y = w.R_inv * X * w.R_inv.transpose();
       break;
     case ScalingOperator::H: {
-      const Matrix V = w.R * w.R.transpose();
-      Y = V * X * V;
+      if (w.V.size() > 0) {
+        Y = w.V * X * w.V;
+      } else {
+        const Matrix V = w.R * w.R.transpose();
+        Y = V * X * V;
+      }
       break;
     }
     case ScalingOperator::H_inverse:

@@ -48,8 +48,21 @@ void DiagonalSumBackend::analyze(const ConicProblem& scaled_problem) {
 FactorStatus DiagonalSumBackend::factor(const ConeScaling& scaling, const Regularization& reg) {
   if (!rows_) throw std::logic_error("diagonal_sum backend: factor() before analyze()");
   const PsdScaling& w = scaling.psd(0);
-  v_.noalias() = w.R * w.R.transpose();
+  if (w.V.size() > 0) {
+    v_ = w.V;
+  } else {
+    v_.noalias() = w.R * w.R.transpose();
+  }
+  // The reduced matrices are positive definite without regularisation (A has full row rank and
+  // H > 0), so the first attempt solves K0 exactly and the engine's refinement has nothing left
+  // to correct; the requested regularisation, then its dynamic growth, are the fallbacks.
   Regularization current = reg;
+  if (factor_with(scaling, 0.0)) {
+    used_ = current;
+    used_.dual = 0.0;
+    used_.primal = 0.0;
+    return FactorStatus::ok;
+  }
   for (int attempt = 0;; ++attempt) {
     if (factor_with(scaling, current.dual)) {
       used_ = current;

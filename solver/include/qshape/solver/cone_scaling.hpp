@@ -49,6 +49,8 @@ struct PsdScaling {
   Eigen::MatrixXd R;      // W svec(Z) = svec(R' Z R)
   Eigen::MatrixXd R_inv;  // R^{-1}
   Eigen::MatrixXd V_inv;  // R^{-T} R^{-1}, symmetric positive definite: H^{-1} = V_inv (x)s V_inv
+  // R R' (H = V (x)s V), cached by the engine's scaling update; empty means "form R R'".
+  Eigen::MatrixXd V;
 };
 
 // Linear maps of the scaling, applied to a vector of cone rows.

@@ -50,7 +50,8 @@ class Polynomial {
   // Drops trailing (highest power of z^-1) coefficients with |c_k| <= relative_tolerance * max|c|;
   // keeps at least one coefficient.
   Polynomial trimmed(double relative_tolerance = 0.0) const;
-  // z^m p for m >= 0; for m < 0 removes -m leading coefficients, which must be exactly zero.
+  // z^-m p (m leading zero coefficients) for m >= 0; for m < 0, z^|m| p: removes the -m leading
+  // coefficients, which must be exactly zero.
   Polynomial shifted(int m) const;
   // c_n + c_{n-1} z^-1 + ... + c_0 z^-n (z^-n p(z)).
   Polynomial reversed() const;
