@@ -13,10 +13,10 @@
 #include <catch2/catch.hpp>
 
 #include "kkt_test_support.hpp"
-#include "solver_test_support.hpp"
 #include "qshape/solver/diagonal_sum_structure.hpp"
 #include "qshape/solver/kkt_backend.hpp"
 #include "qshape/solver/solve.hpp"
+#include "solver_test_support.hpp"
 #include "structured/diagonal_sum_backend.hpp"
 
 using namespace qshape::solver;
@@ -89,14 +89,6 @@ ConicProblem random_structured_problem(std::mt19937& rng, const RandomCase& c) {
   p.c = random_vector(rng, size);
   p.h = random_vector(rng, cone_row);
   return p;
-}
-
-Regularization exact() {
-  Regularization reg;
-  reg.primal = 0.0;
-  reg.dual = 0.0;
-  reg.dynamic = false;
-  return reg;
 }
 
 // |K(e^{jw})| for K = sum_j taps_j z^-j.
@@ -273,7 +265,7 @@ TEST_CASE("diagonal_sum backend: KKT solves equal the dense K0 solve", "[solver]
     detail::DiagonalSumBackend backend;
     for (int rhs = 0; rhs < 3; ++rhs) {
       const Vector r = random_vector(rng, K.rows());
-      const KktSolve d = run_backend(backend, p, scaling, exact(), r);
+      const KktSolve d = run_backend(backend, p, scaling, no_regularization(), r);
       CHECK(backend.cone_block_method() == c.method);
       const Vector residual = K * d.stacked() - r;
       CHECK(residual.norm() <= 1e-9 * r.norm());

@@ -67,6 +67,14 @@ Eigen::MatrixXd dense_k0(const ConicProblem& P, const ConeScaling& scaling) {
   return K;
 }
 
+Regularization no_regularization() {
+  Regularization reg;
+  reg.primal = 0.0;
+  reg.dual = 0.0;
+  reg.dynamic = false;
+  return reg;
+}
+
 Vector KktSolve::stacked() const {
   Vector d(dx.size() + dy.size() + dz.size());
   d << dx, dy, dz;

@@ -18,6 +18,9 @@ ConeScaling random_scaling(const std::vector<ConeSpec>& cones, std::mt19937& rng
 // K0 of kkt_backend.hpp with H from the scaling's dense blocks.
 Eigen::MatrixXd dense_k0(const ConicProblem& problem, const ConeScaling& scaling);
 
+// No static or dynamic regularisation: the backend must solve K0 itself.
+Regularization no_regularization();
+
 struct KktSolve {
   Vector dx, dy, dz;
   Vector stacked() const;

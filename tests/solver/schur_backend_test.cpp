@@ -14,10 +14,10 @@
 
 #include <catch2/catch.hpp>
 
+#include "kkt_test_support.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
 #include "qshape/solver/kkt_backend.hpp"
 #include "qshape/solver/solve.hpp"
-#include "kkt_test_support.hpp"
 #include "solver_test_support.hpp"
 #include "test_data.hpp"
 
@@ -46,14 +46,6 @@ const std::vector<Mix>& mixes() {
       {"socp", {{ConeKind::second_order, 4}, {ConeKind::second_order, 6}}, 5, 1},
   };
   return all;
-}
-
-Regularization no_regularization() {
-  Regularization reg;
-  reg.primal = 0.0;
-  reg.dual = 0.0;
-  reg.dynamic = false;
-  return reg;
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ ConeScaling::Block identity_block(const ConeSpec& spec) {
     }
     case ConeKind::psd: {
       const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(spec.dim, spec.dim);
-      return PsdScaling{I, I, I};
+      return PsdScaling{I, I, I, I};
     }
   }
   return NonnegativeScaling{};
