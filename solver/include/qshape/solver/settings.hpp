@@ -14,13 +14,13 @@ class KktBackend;
 
 // Which implementation of the per-iteration KKT solve (see kkt_backend.hpp) to use.
 enum class BackendKind {
-  automatic,   // by structure, see select_backend() in kkt_backend.hpp
-  dense,       // Eigen, dense LDL' of the full KKT matrix in NT-scaled variables (small problems)
-  sparse_ldl,  // SuiteSparse AMD + LDL' of the sparse quasi-definite KKT matrix
-  schur,       // SDPA/CSDP-style reduced Schur complement with dense Cholesky
+  automatic,     // by structure, see select_backend() in kkt_backend.hpp
+  dense,         // Eigen, dense LDL' of the full KKT matrix in NT-scaled variables (small problems)
+  sparse_ldl,    // SuiteSparse AMD + LDL' of the sparse quasi-definite KKT matrix
+  schur,         // SDPA/CSDP-style reduced Schur complement with dense Cholesky
   diagonal_sum,  // one PSD block with diagonal-sum (Toeplitz) constraints: the reduced Q-filter
                  // problem (diagonal_sum_structure.hpp)
-  custom,      // Options::custom_backend builds it (e.g. a structured Q-filter backend)
+  custom,        // Options::custom_backend builds it (e.g. a structured Q-filter backend)
 };
 
 // Builds a backend for the (equilibrated) problem; used when backend == BackendKind::custom.
