@@ -1,6 +1,6 @@
 // The diagonal-sum structured backend (BackendKind::diagonal_sum): its KKT solves against the
-// dense K0 of the same scaling (residual and an LU solve), both factorisations of its cone block
-// (direct and Woodbury), structure detection, and whole solves of FIR bounded-real problems in
+// dense K0 of the same scaling (residual and an LU solve), with and without a cone block
+// (many cone rows included), structure detection, and whole solves of FIR bounded-real problems in
 // the reduced form against an independent frequency-grid H-infinity norm and against the P form
 // of the same LMI solved by the generic engine.
 #include <cmath>
@@ -251,9 +251,9 @@ TEST_CASE("diagonal_sum backend: KKT solves equal the dense K0 solve", "[solver]
       {{4, 1, {}, 0}, Method::none},
       {{6, 2, {3, 3}, 0}, Method::direct},
       {{12, 1, {3}, 2}, Method::direct},
-      {{4, 1, {3, 3, 3, 3}, 3}, Method::woodbury},
-      {{5, 0, {4, 3, 3}, 4}, Method::woodbury},
-      {{9, 3, {3, 3, 3, 3}, 0}, Method::woodbury},
+      {{4, 1, {3, 3, 3, 3}, 3}, Method::direct},
+      {{5, 0, {4, 3, 3}, 4}, Method::direct},
+      {{9, 3, {3, 3, 3, 3}, 0}, Method::direct},
   };
   std::mt19937 rng(20261213);
   for (const Case& c : cases) {
@@ -327,7 +327,7 @@ TEST_CASE("diagonal_sum backend: reduced form equals the P form with magnitude c
   // Low-pass FIR: K(1) = 1, |K| <= eps at stop-band frequencies (SOC rows on the border).
   for (Index taps : {6, 12, 20}) {
     std::vector<MagnitudeBound> bounds;
-    const int count = taps == 12 ? 40 : 4;  // 40 bounds: 120 cone rows > L + 1 (Woodbury)
+    const int count = taps == 12 ? 40 : 4;  // 40 bounds: 120 cone rows > L + 1
     for (int i = 0; i < count; ++i) bounds.push_back({2.0 + 1.1 * i / count, 0.05});
     const SolveResult reduced = solve(reduced_fir_problem(taps, nullptr, bounds), Options{});
     const SolveResult p_form = solve(p_form_fir_problem(taps, bounds), Options{});

@@ -147,7 +147,8 @@ TEST_CASE("A custom backend is used through the factory", "[options][backend]") 
   const SolveResult r = solve(g.problem, options);
   REQUIRE(r.status == SolverStatus::optimal);
   CHECK(r.backend == "counting");
-  CHECK(factors.load() == r.iterations + 1);  // the starting point and one per iteration
+  // The starting point, one per iteration and one for the final feasibility polish.
+  CHECK(factors.load() == r.iterations + 2);
   CHECK(std::abs(r.objective_primal - g.optimal_value) < 1e-7 * (1 + std::abs(g.optimal_value)));
   options.custom_backend = [](const ConicProblem&) { return std::unique_ptr<KktBackend>(); };
   CHECK_THROWS_WITH(solve(g.problem, options), Catch::Contains("options.custom_backend"));

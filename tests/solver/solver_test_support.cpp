@@ -74,6 +74,7 @@ Verification verify_solution(const ConicProblem& P, const SolveResult& r) {
   v.primal_residual = std::max(inf_norm(ra), inf_norm(rg));
   v.dual_residual = inf_norm(P.A.transpose() * r.y + P.G.transpose() * r.z + P.c);
   v.s_margin = independent_margin(P.cones, r.s);
+  v.x_margin = independent_margin(P.cones, P.h - P.G * r.x);
   v.z_margin = independent_margin(P.cones, r.z);
   v.gap = P.c.dot(r.x) + P.b.dot(r.y) + P.h.dot(r.z);
   v.complementarity = r.s.dot(r.z);

@@ -22,6 +22,7 @@ struct Verification {
   double dual_residual = 0.0;    // ||A'y + G'z + c||_inf
   double slack_mismatch = 0.0;   // (only for certificates) unused otherwise
   double s_margin = 0.0;         // independent_margin(s)
+  double x_margin = 0.0;         // independent_margin(h - G x): the slack of x itself
   double z_margin = 0.0;         // independent_margin(z)
   double gap = 0.0;              // c'x + b'y + h'z (duality gap, no offset)
   double complementarity = 0.0;  // s'z

@@ -1,7 +1,9 @@
 // SDPLIB acceptance (issue 3): every problem of ../shared/sdplib ends with the status of
 // optimal.csv in SDPA's convention, the solved ones within the row's tolerance_rel of the
 // published optimum with DIMACS errors <= 1e-7 (or "almost", with the reason printed), and the
-// infeasible ones with a certificate verified here independently of the engine.
+// infeasible ones with a certificate verified here independently of the engine. For every solved
+// row, F(x) = h - G x is checked for cone membership by eigenvalues computed here; a row below the
+// published window passes only with a strictly feasible x (which proves the reference wrong).
 // One ctest per problem (tests/solver_io/CMakeLists.txt sets QSHAPE_SDPLIB_PROBLEM and runs the
 // hidden test [.sdplib]); the visible test checks the data set itself.
 #include <algorithm>
@@ -161,26 +163,26 @@ TEST_CASE("SDPLIB problem (QSHAPE_SDPLIB_PROBLEM) solves as published", "[.sdpli
   const double rel_error = std::abs(result.objective_primal - optimum) / std::abs(optimum);
   std::cout << "  relative error " << rel_error << " (tolerance " << row->tolerance_rel << ")\n";
   REQUIRE(is_solved(result.status));
+
+  // Cone membership of x itself, F(x) = h - G x in K, by eigenvalues computed here (not with the
+  // engine's cone code and not from the returned s), as a primal residual: the violation
+  // -min eig F(x) / max(1, ||h||) within the feasibility tolerance of the status.
+  const Vector slack = p.h - p.G * result.x;
+  const double margin = smallest_cone_eigenvalue(p.cones, slack);
+  const double violation = std::max(0.0, -margin) / std::max(1.0, p.h.norm());
+  std::cout << "  min eig F(x) = " << margin << ", violation " << violation << "\n";
+  const Options defaults;
+  if (result.status == SolverStatus::optimal) {
+    CHECK(violation <= defaults.tolerances.feasibility);
+  } else {
+    CHECK(violation <= defaults.reduced_tolerances.feasibility);
+  }
+
   const double window_low = optimum - row->tolerance_rel * std::abs(optimum);
   if (rel_error > row->tolerance_rel && result.objective_primal < window_low) {
     // Below the published window of a minimisation: if x is strictly feasible, the published
     // value cannot be the minimum (SDPLIB's hinf5 and hinf6 carry too few digits for this).
-    // Feasibility is checked here by eigenvalues of F(x) = h - G x, not with the engine's code.
-    const Vector s = p.h - p.G * result.x;
-    const double margin = smallest_cone_eigenvalue(p.cones, s);
-    std::cout << "  objective below the published window (" << window_low
-              << "): min eig F(x) = " << margin << "\n";
-    if (row->problem == "hinf6" && margin < 0.0) {
-      // KNOWN MISS (reported in the issue): qshape's point is infeasible by ~2e-8 in min eig,
-      // so it does not prove the published value wrong the way hinf5's point does. Keep it
-      // visible: "almost" status, near-feasibility and the size of the miss are still checked.
-      WARN("KNOWN MISS hinf6: objective " << result.objective_primal << " below the window "
-                                          << window_low << ", min eig F(x) = " << margin);
-      CHECK(result.status == SolverStatus::almost_optimal);
-      CHECK(margin > -1e-6);
-      CHECK(rel_error < 10 * row->tolerance_rel);
-      return;
-    }
+    std::cout << "  objective below the published window (" << window_low << ")\n";
     CHECK(margin > 0.0);
     WARN("published optimum is not a lower bound: x with min eig F(x) = "
          << margin << " > 0 has objective " << result.objective_primal << " < " << window_low);

@@ -22,6 +22,7 @@
 #include "cones/cone_set.hpp"
 #include "engine/convergence.hpp"
 #include "engine/equilibration.hpp"
+#include "engine/feasibility_polish.hpp"
 #include "engine/kkt_solver.hpp"
 #include "qshape/solver/dimacs.hpp"
 #include "qshape/solver/kkt_backend.hpp"
@@ -36,6 +37,10 @@ constexpr int kMaxBacktracks = 20;
 // many iterations is stalled.
 constexpr double kProgressFactor = 0.5;
 constexpr int kStallIterations = 10;
+// Robust fallback of BackendKind::automatic: a refined KKT solve whose relative residual stays
+// above kFallbackResidual moves a KKT system of order up to kFallbackMaxOrder to the dense backend.
+constexpr double kFallbackResidual = 1e-7;
+constexpr Index kFallbackMaxOrder = 1000;
 
 // A search direction, with the scaled parts W^{-T} ds and W dz the Mehrotra term needs.
 struct Direction {
@@ -82,10 +87,15 @@ class HomogeneousIpm {
   void solve_direction(double eta, const Vector& ds_rhs, double dkappa_rhs, Direction& d);
   double max_step(const Direction& d) const;
   void take_step(const Direction& d, double alpha);
+  bool predictor_corrector(double mu, Direction& combined, double& sigma);
+  bool switch_to_dense_backend(int iteration);
   std::optional<SolverStatus> stop_request(int iteration, std::string& message) const;
   void record(int iteration, const Metrics& m, double mu);
   void log_header() const;
   void log_iteration(const IterationRecord& r) const;
+  PolishContext polish_context() const;
+  bool confirm_optimal(const Metrics& metrics);
+  SolverStatus polish(SolverStatus status, Metrics& metrics, std::string& message);
   SolveResult finish(SolverStatus status, const std::string& message, int iterations,
                      Metrics metrics);
   std::ostream& log() const { return options_.log_stream ? *options_.log_stream : std::cerr; }
@@ -110,6 +120,9 @@ class HomogeneousIpm {
   Iterate best_;
   Metrics best_metrics_;
   double best_merit_ = kInfinity;
+  // The feasibility polish of it_, when it was computed for the stopping test.
+  std::optional<PolishedPoint> polished_;
+  std::string backend_switch_;  // why the KKT solves moved to the dense backend, if they did
 };
 
 // CVXOPT's starting point: with H = I,
@@ -221,6 +234,53 @@ void HomogeneousIpm::take_step(const Direction& d, double alpha) {
   it_.kappa += alpha * d.dkappa;
 }
 
+// Steps 2 to 5 of an iteration at the current scaling: factorisation, the constant column, the
+// affine (predictor) direction, sigma, and the combined direction. False when the factorisation
+// fails.
+bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double& sigma) {
+  // 2. Factorisation of the KKT matrix at the NT scaling of (s, z) (updated after each step).
+  if (!factor()) return false;
+  solve_constant_column();
+
+  // 3. Predictor (affine scaling) direction: targets lambda o lambda -> 0, tau kappa -> 0.
+  const Index m = scaled_.num_cone_rows();
+  Vector lambda_sq(m);
+  cones_.jordan_product(lambda_, lambda_, lambda_sq);
+  Direction affine;
+  solve_direction(1.0, -lambda_sq, -it_.tau * it_.kappa, affine);
+  const double alpha_affine = std::min(1.0, max_step(affine));
+
+  // 4. Centring sigma = (1 - alpha_aff)^3 (Mehrotra's heuristic).
+  sigma = std::pow(1.0 - alpha_affine, 3);
+
+  // 5. Combined direction: centring plus the second-order term (W^{-T}ds_a) o (W dz_a).
+  Vector correction(m), e(m);
+  cones_.jordan_product(affine.ds_scaled, affine.dz_scaled, correction);
+  cones_.unit_element(e);
+  const Vector ds_rhs = -lambda_sq - correction + sigma * mu * e;
+  const double dkappa_rhs = -it_.tau * it_.kappa - affine.dtau * affine.dkappa + sigma * mu;
+  solve_direction(1.0 - sigma, ds_rhs, dkappa_rhs, combined);
+  return true;
+}
+
+// Once per solve, only for BackendKind::automatic, only from a backend other than dense and for a
+// KKT system of order <= kFallbackMaxOrder.
+bool HomogeneousIpm::switch_to_dense_backend(int iteration) {
+  const Index order = scaled_.num_variables() + scaled_.num_equalities() + scaled_.num_cone_rows();
+  if (options_.backend != BackendKind::automatic || !backend_switch_.empty() ||
+      backend_->name() == "dense" || order > kFallbackMaxOrder)
+    return false;
+  backend_switch_ = fmt::format(
+      "KKT solves switched from {} to dense at iteration {} (refined "
+      "residual {:.1e})",
+      backend_->name(), iteration, kkt_->last_residual());
+  std::unique_ptr<KktBackend> dense = make_dense_backend(options_);
+  dense->analyze(scaled_);
+  kkt_.emplace(scaled_, *dense, options_);  // before the old backend goes: kkt_ refers to it
+  backend_ = std::move(dense);
+  return true;
+}
+
 std::optional<SolverStatus> HomogeneousIpm::stop_request(int iteration,
                                                          std::string& message) const {
   if (options_.interrupt && options_.interrupt()) {
@@ -283,8 +343,10 @@ SolveResult HomogeneousIpm::run() {
       last_progress = iteration;
     }
     if (const auto status = classify(metrics, options_.tolerances)) {
-      if (options_.verbosity > 0) log_iteration(history_.back());
-      return finish(*status, "tolerances met", iteration, metrics);
+      if (*status != SolverStatus::optimal || confirm_optimal(metrics)) {
+        if (options_.verbosity > 0) log_iteration(history_.back());
+        return finish(*status, "tolerances met", iteration, metrics);
+      }
     }
     std::string message;
     if (const auto status = stop_request(iteration, message)) {
@@ -301,30 +363,15 @@ SolveResult HomogeneousIpm::run() {
                     fmt::format("no progress in {} iterations", kStallIterations), iteration,
                     metrics);
 
-    // 2. Factorisation of the KKT matrix at the NT scaling of (s, z) (updated after each step).
-    if (!factor())
-      return finish(SolverStatus::numerical_error, "KKT factorisation failed", iteration, metrics);
-    solve_constant_column();
-
-    // 3. Predictor (affine scaling) direction: targets lambda o lambda -> 0, tau kappa -> 0.
-    const Index m = scaled_.num_cone_rows();
-    Vector lambda_sq(m);
-    cones_.jordan_product(lambda_, lambda_, lambda_sq);
-    Direction affine;
-    solve_direction(1.0, -lambda_sq, -it_.tau * it_.kappa, affine);
-    const double alpha_affine = std::min(1.0, max_step(affine));
-
-    // 4. Centring sigma = (1 - alpha_aff)^3 (Mehrotra's heuristic).
-    const double sigma = std::pow(1.0 - alpha_affine, 3);
-
-    // 5. Combined direction: centring plus the second-order term (W^{-T}ds_a) o (W dz_a).
-    Vector correction(m), e(m);
-    cones_.jordan_product(affine.ds_scaled, affine.dz_scaled, correction);
-    cones_.unit_element(e);
-    const Vector ds_rhs = -lambda_sq - correction + sigma * mu * e;
-    const double dkappa_rhs = -it_.tau * it_.kappa - affine.dtau * affine.dkappa + sigma * mu;
+    // 2.-5. Factorisation and the predictor-corrector directions. When the automatically chosen
+    // backend's refined solves lose accuracy (the reduced Schur complement squares the
+    // conditioning of the KKT system near the end), small problems go on with the dense one.
     Direction combined;
-    solve_direction(1.0 - sigma, ds_rhs, dkappa_rhs, combined);
+    double sigma = 0.0;
+    if (!predictor_corrector(mu, combined, sigma) ||
+        (kkt_->last_residual() > kFallbackResidual && switch_to_dense_backend(iteration) &&
+         !predictor_corrector(mu, combined, sigma)))
+      return finish(SolverStatus::numerical_error, "KKT factorisation failed", iteration, metrics);
 
     // 6. Step: a fraction of the way to the boundary, at most a full step.
     const double alpha = std::min(1.0, options_.max_step_fraction * max_step(combined));
@@ -341,6 +388,7 @@ SolveResult HomogeneousIpm::run() {
     // boundary step can be off by rounding (a Cholesky factor of s or z then fails): back off
     // by halving instead of giving up, as the iterate before the step is still interior.
     const Iterate previous = it_;
+    polished_.reset();
     double taken = alpha;
     for (int attempt = 0;; ++attempt) {
       take_step(combined, taken);
@@ -381,26 +429,73 @@ void HomogeneousIpm::log_iteration(const IterationRecord& r) const {
       r.kkt_residual);
 }
 
-// Builds the result: reduced tolerances turn limit/stagnation/failure into almost_*, then the
-// point or the normalised certificate is returned in the original coordinates.
+PolishContext HomogeneousIpm::polish_context() const {
+  return PolishContext{problem_, equilibration_, scaled_, cones_, options_};
+}
+
+// The point that meets the full tolerances is accepted when the cone violation of its x is
+// within the feasibility tolerance too, or when the polish turns it into one that is (kept for
+// finish()). Otherwise the iterations go on: "optimal" needs h - G x in K, not only small
+// residuals.
+bool HomogeneousIpm::confirm_optimal(const Metrics& metrics) {
+  if (check_x_in_cone(polish_context(), it_).violation <= options_.tolerances.feasibility)
+    return true;
+  polished_ = polish_feasibility(scaled_, cones_, *kkt_, scaling_, lambda_, it_);
+  return choose_polished_point(polish_context(), it_, metrics, *polished_).level ==
+         SolvedLevel::full;
+}
+
+// Final feasibility polish (feasibility_polish.hpp) of a point that is not a certificate; maps
+// the level of the chosen point to the status.
+SolverStatus HomogeneousIpm::polish(SolverStatus status, Metrics& metrics, std::string& message) {
+  if (!polished_) polished_ = polish_feasibility(scaled_, cones_, *kkt_, scaling_, lambda_, it_);
+  PolishChoice choice = choose_polished_point(polish_context(), it_, metrics, *polished_);
+  it_ = std::move(choice.point);
+  metrics = choice.metrics;
+  if (!choice.what.empty()) message += "; feasibility polish: " + choice.what;
+  if (polished_->primal == PolishOutcome::left_cone && choice.x_margin < 0.0)
+    message += "; x could not be projected strictly into K";
+  if (choice.level == SolvedLevel::full && status != SolverStatus::optimal) {
+    message += ", tolerances met";
+    return SolverStatus::optimal;
+  }
+  if (choice.level != SolvedLevel::full && status == SolverStatus::optimal) {
+    message += "; x is outside K beyond the feasibility tolerance";
+    return choice.level == SolvedLevel::reduced ? SolverStatus::almost_optimal
+                                                : SolverStatus::numerical_error;
+  }
+  return status;
+}
+
+// Builds the result: the best iterate replaces a last one that is worse, the feasibility polish
+// runs on points that are not certificates, reduced tolerances turn limit/stagnation/failure
+// into almost_*, then the point or the normalised certificate is returned in the original
+// coordinates.
 SolveResult HomogeneousIpm::finish(SolverStatus status, const std::string& message, int iterations,
                                    Metrics metrics) {
   SolveResult result;
   result.message = message;
-  if (status == SolverStatus::max_iterations || status == SolverStatus::numerical_error) {
+  if (!backend_switch_.empty()) result.message += "; " + backend_switch_;
+  const bool unfinished =
+      status == SolverStatus::max_iterations || status == SolverStatus::numerical_error;
+  if (unfinished) {
     const double merit =
         std::max({metrics.primal_residual, metrics.dual_residual, metrics.gap_rel});
     if (best_merit_ < merit) {
       it_ = best_;
       metrics = best_metrics_;
+      polished_.reset();
       result.message += "; returning the best iterate";
     }
-    if (!history_.empty())
-      if (const auto reduced = classify_reduced(metrics, options_.reduced_tolerances)) {
-        result.message += "; reduced tolerances met";
-        status = *reduced;
-      }
   }
+  if (!history_.empty() && (unfinished || status == SolverStatus::optimal))
+    status = polish(status, metrics, result.message);
+  if (!history_.empty() &&
+      (status == SolverStatus::max_iterations || status == SolverStatus::numerical_error))
+    if (const auto reduced = classify_reduced(metrics, options_.reduced_tolerances)) {
+      result.message += "; reduced tolerances met";
+      status = *reduced;
+    }
   result.status = status;
   result.iterations = iterations;
   result.backend = std::string(backend_->name());
@@ -438,6 +533,11 @@ SolveResult HomogeneousIpm::finish(SolverStatus status, const std::string& messa
     result.y = u.y / it_.tau;
     result.z = u.z / it_.tau;
     result.s = u.s / it_.tau;
+    // The iterate's s differs from the slack of x by the residual: say when x itself is outside K.
+    const double margin = cone_margin(problem_.cones, problem_.h - problem_.G * result.x);
+    if (margin < 0.0)
+      result.message +=
+          fmt::format("; x violates h - G x in K (smallest eigenvalue {:.2e})", margin);
     result.objective_primal = problem_.c.dot(result.x) + problem_.objective_offset;
     result.objective_dual =
         -problem_.b.dot(result.y) - problem_.h.dot(result.z) + problem_.objective_offset;

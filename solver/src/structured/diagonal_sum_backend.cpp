@@ -14,22 +14,6 @@ std::unique_ptr<KktBackend> make_diagonal_sum_backend(const Options& options) {
 }  // namespace qshape::solver
 
 namespace qshape::solver::detail {
-namespace {
-
-// blockdiag(blocks) x, the blocks placed at `offsets` along the rows of x.
-Eigen::MatrixXd block_diagonal_times(const std::vector<Eigen::MatrixXd>& blocks,
-                                     const std::vector<Index>& offsets,
-                                     const Eigen::Ref<const Eigen::MatrixXd>& x) {
-  Eigen::MatrixXd out(x.rows(), x.cols());
-  for (std::size_t k = 0; k < blocks.size(); ++k) {
-    const Index size = blocks[k].rows();
-    out.middleRows(offsets[k], size).noalias() = blocks[k] * x.middleRows(offsets[k], size);
-  }
-  return out;
-}
-
-}  // namespace
-
 void DiagonalSumBackend::analyze(const ConicProblem& scaled_problem) {
   DiagonalSumAnalysis analysis = analyze_diagonal_sum_rows(scaled_problem);
   if (!analysis.rows)
@@ -89,62 +73,29 @@ bool DiagonalSumBackend::factor_with(const ConeScaling& scaling, double dd) {
   const Index cone_rows = ae.rows();
   method_ = ConeBlockMethod::none;
   if (cone_rows > 0) {
+    // Z = blockdiag(H_k + dd I) + A_E Gamma_bb A_E', factored as it stands. A Woodbury update on
+    // the factor of Gamma_bb would cost O(|E|) instead of O(|E|^3), but it subtracts two nearly
+    // equal terms once the cone scalings H_k are ill-conditioned: it lost all accuracy near the
+    // end of solves (refined residuals 1e-1 at mu 1e-5, qfilter_reduced_random_test).
+    method_ = ConeBlockMethod::direct;
     const auto gamma_bb = gamma.bottomRightCorner(border, border);
     coupling_.noalias() = ae * kd_t;  // U
-    // (H_k + dd I) per cone, or its inverse for Woodbury.
-    cone_block_inverses_.clear();
-    std::vector<Eigen::MatrixXd> blocks;
+    Eigen::MatrixXd z = ae * gamma_bb * ae.transpose();
     for (std::size_t k = 0; k < rows.other_cones.size(); ++k) {
       Eigen::MatrixXd h = scaling.dense_block(k + 1, ScalingOperator::H);
       h.diagonal().array() += dd;
-      blocks.push_back(std::move(h));
+      z.block(cone_block_offsets_[k], cone_block_offsets_[k], h.rows(), h.rows()) += h;
     }
-    if (cone_rows <= border) {
-      method_ = ConeBlockMethod::direct;
-      Eigen::MatrixXd z = ae * gamma_bb * ae.transpose();
-      for (std::size_t k = 0; k < blocks.size(); ++k)
-        z.block(cone_block_offsets_[k], cone_block_offsets_[k], blocks[k].rows(),
-                blocks[k].rows()) += blocks[k];
-      z_factor_.compute(z);
-      if (z_factor_.info() != Eigen::Success) return false;
-      s.noalias() -= coupling_.transpose() * z_factor_.solve(coupling_);
-    } else {
-      // Z^{-1} = De^{-1} - De^{-1} A_E L_g (I + L_g' Phi L_g)^{-1} L_g' A_E' De^{-1},
-      // Phi = A_E' De^{-1} A_E, Gamma_bb = L_g L_g' (no inverse of Gamma_bb is formed).
-      method_ = ConeBlockMethod::woodbury;
-      for (const Eigen::MatrixXd& h : blocks) {
-        Eigen::LLT<Eigen::MatrixXd> llt(h);
-        if (llt.info() != Eigen::Success) return false;
-        cone_block_inverses_.push_back(llt.solve(Eigen::MatrixXd::Identity(h.rows(), h.cols())));
-      }
-      Eigen::LLT<Eigen::MatrixXd> gamma_llt(gamma_bb);
-      if (gamma_llt.info() != Eigen::Success) return false;
-      gram_border_factor_ = gamma_llt.matrixL();
-      const Eigen::MatrixXd ae_lg = ae * gram_border_factor_;
-      Eigen::MatrixXd capacitance =
-          ae_lg.transpose() *
-          block_diagonal_times(cone_block_inverses_, cone_block_offsets_, ae_lg);
-      capacitance.diagonal().array() += 1.0;
-      capacitance_factor_.compute(capacitance);
-      if (capacitance_factor_.info() != Eigen::Success) return false;
-      const Eigen::MatrixXd de_inv_u =
-          block_diagonal_times(cone_block_inverses_, cone_block_offsets_, coupling_);
-      const Eigen::MatrixXd wt = ae_lg.transpose() * de_inv_u;
-      s.noalias() -= coupling_.transpose() * de_inv_u;
-      s.noalias() += wt.transpose() * capacitance_factor_.solve(wt);
-    }
+    z_factor_.compute(z);
+    if (z_factor_.info() != Eigen::Success) return false;
+    s.noalias() -= coupling_.transpose() * z_factor_.solve(coupling_);
   }
   schur_factor_.compute(s);
   return schur_factor_.info() == Eigen::Success;
 }
 
 Vector DiagonalSumBackend::apply_cone_block_inverse(const Vector& r) const {
-  if (method_ == ConeBlockMethod::direct) return z_factor_.solve(r);
-  const Eigen::MatrixXd& ae = rows_->cone_rows;
-  const Vector de_inv_r = block_diagonal_times(cone_block_inverses_, cone_block_offsets_, r);
-  const Vector t = gram_border_factor_.transpose() * (ae.transpose() * de_inv_r);
-  const Vector back = ae * (gram_border_factor_ * capacitance_factor_.solve(t));
-  return de_inv_r - block_diagonal_times(cone_block_inverses_, cone_block_offsets_, back);
+  return z_factor_.solve(r);
 }
 
 void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx,

@@ -8,9 +8,9 @@
 //     (B~ H_X B~' + blockdiag(dd I, H_E + dd I)) w = B~ (H_X rx~ - rz_X) - (ry, rz_E),
 // with B~ = [A; G_E] diag(d)^{-1}; B~ H_X B~' = C Gamma C' for the rows' basis coordinates C and
 // the Gram matrix Gamma (diagonal_sum_gram.hpp). The E rows touch the border space only, so
-// their block Z = H_E + dd I + A_E Gamma_bb A_E' is block diagonal plus a term of rank <= L + 1:
-// it is factored directly when |E| <= L + 1 and by the Woodbury identity otherwise, so the cost
-// grows linearly in the number of cone rows. The equality block S = M_DD + dd I - U' Z^{-1} U
+// their block Z = H_E + dd I + A_E Gamma_bb A_E' is block diagonal plus a term of rank <= L + 1;
+// it is factored by a dense Cholesky (|E|^3 / 3 flops: 768 rows for 256 magnitude bounds cost
+// about as much as the PSD work at n_k = 128). The equality block S = M_DD + dd I - U' Z^{-1} U
 // (U = A_E Kd') is factored by a dense Cholesky. Then
 //     dz_X = B~'w - rx~,   dx = -(rz_X + H_X dz_X) ./ d.
 // The PSD rows are solved exactly (no regularisation); the engine refines against K0.
@@ -35,7 +35,7 @@ class DiagonalSumBackend final : public KktBackend {
   Regularization used_regularization() const override { return used_; }
 
   // Which factorisation of the cone block Z the last factor() used.
-  enum class ConeBlockMethod { none, direct, woodbury };
+  enum class ConeBlockMethod { none, direct };
   ConeBlockMethod cone_block_method() const { return method_; }
 
  private:
@@ -46,13 +46,9 @@ class DiagonalSumBackend final : public KktBackend {
   std::optional<DiagonalSumGram> gram_;
   Eigen::MatrixXd v_;  // NT scaling point of the PSD block
   ConeBlockMethod method_ = ConeBlockMethod::none;
-  // Cone block: direct factor of Z, or the Woodbury pieces.
-  Eigen::LLT<Eigen::MatrixXd> z_factor_;
-  std::vector<Eigen::MatrixXd> cone_block_inverses_;  // (H_k + dd I)^{-1} per other cone
+  Eigen::LLT<Eigen::MatrixXd> z_factor_;  // cone block Z
   std::vector<Index> cone_block_offsets_;
-  Eigen::MatrixXd gram_border_factor_;              // L_g with Gamma_bb = L_g L_g'
-  Eigen::LLT<Eigen::MatrixXd> capacitance_factor_;  // I + L_g' A_E' De^{-1} A_E L_g
-  Eigen::MatrixXd coupling_;                        // U = A_E Kd', |E| x p
+  Eigen::MatrixXd coupling_;  // U = A_E Kd', |E| x p
   Eigen::LLT<Eigen::MatrixXd> schur_factor_;
   Regularization used_;
 };

@@ -30,8 +30,11 @@ struct IterationRecord {
 
 struct SolveResult {
   SolverStatus status = SolverStatus::numerical_error;
-  // optimal / almost_optimal / max_iterations / numerical_error / interrupted: the last iterate
-  //   (x, y, z, s) = (x, y, z, s)/tau of the unscaled problem.
+  // optimal / almost_optimal / max_iterations / numerical_error / interrupted: the returned
+  //   iterate (x, y, z, s)/tau of the unscaled problem after the final feasibility polish
+  //   (solve.hpp); when x was projected, s = h - G x. "optimal" needs the cone violation of x,
+  //   -lambda_min(h - G x) / max(1, ||h||), within the feasibility tolerance; message reports a
+  //   negative smallest eigenvalue of h - G x.
   // primal_infeasible (and almost_): x and s are zero vectors and (y, z) is the certificate,
   //   normalised to b'y + h'z = -1.
   // dual_infeasible (and almost_): y and z are zero vectors, x is the certificate normalised to
