@@ -1,6 +1,7 @@
-// The optimal Q filter solved by qshape's conic engine: reference optima, agreement with CSDP on
-// the SDPA export, equivalent formulations, the sensitivity objectives, infeasibility and the
-// smallest feasible nk.
+// The optimal Q filter solved by qshape's conic engine in the P form of (18) (the reduced form,
+// the default, has its own tests in qfilter_reduced_*_test.cpp): reference optima, agreement
+// with CSDP on the SDPA export, equivalent formulations, the sensitivity objectives,
+// infeasibility and the smallest feasible nk.
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -17,6 +18,12 @@ using namespace qshape::filters;
 using qshape::testing::CsdpOutcome;
 
 namespace {
+
+QFilterSolveOptions p_form() {
+  QFilterSolveOptions o;
+  o.formulation = QFilterFormulation::p_form;
+  return o;
+}
 
 void require_verified(const QFilterDesign& d) {
   const QFilterVerification& v = d.verification;
@@ -37,7 +44,7 @@ TEST_CASE("reference.csv rows with nk <= 32 by the engine", "[qfilter][engine][r
     if (row.nk > 32) continue;
     INFO("reference.csv line " << row.line << ": f0 " << row.f0_hz << " m " << row.m << " nk "
                                << row.nk);
-    const QFilterDesign d = design_optimal_qfilter(row.spec());
+    const QFilterDesign d = design_optimal_qfilter(row.spec(), p_form());
     INFO(d.message);
     if (!row.feasible) {
       REQUIRE(d.status == QFilterStatus::infeasible);
@@ -64,7 +71,7 @@ TEST_CASE("reference.csv rows with nk > 32 by the engine (minutes)",
   QSHAPE_REQUIRE_SHARED(csv, "qfilter/reference.csv");
   for (const auto& row : qshape::testing::read_qfilter_reference(csv)) {
     if (row.nk <= 32) continue;
-    const QFilterDesign d = design_optimal_qfilter(row.spec());
+    const QFilterDesign d = design_optimal_qfilter(row.spec(), p_form());
     REQUIRE(d.status == QFilterStatus::optimal);
     const double rel = std::abs(d.gamma - row.gamma) / row.gamma;
     std::printf(
@@ -95,7 +102,7 @@ TEST_CASE("5 random configurations: engine gamma agrees with CSDP on the SDPA ex
     if (trial % 2 == 1) spec.objective = QFilterObjective::sensitivity_hinf;
     INFO("trial " << trial << ": fs " << fs << " f0 " << f0 << " alpha " << alpha << " m " << m
                   << " nk " << nk);
-    const QFilterDesign ours = design_optimal_qfilter(spec);
+    const QFilterDesign ours = design_optimal_qfilter(spec, p_form());
     const QFilterConicProblem exported = build_qfilter_sdpa_problem(spec);
     const auto r = qshape::testing::run_csdp(exported.problem);
     if (r.outcome == CsdpOutcome::infeasible) {
@@ -120,11 +127,11 @@ TEST_CASE("P form with and without the explicit P >= 0 block, rows and substitut
   for (auto objective : {QFilterObjective::k_hinf, QFilterObjective::sensitivity_hinf}) {
     QFilterSpec spec = QFilterSpec::paper_notch(26400.0, 3000.0, 0.928600166963868, 1, 8);
     spec.objective = objective;
-    const QFilterDesign plain = design_optimal_qfilter(spec);
+    const QFilterDesign plain = design_optimal_qfilter(spec, p_form());
     spec.lmi_form = LmiForm::p_form_with_positivity;
-    const QFilterDesign positive = design_optimal_qfilter(spec);
+    const QFilterDesign positive = design_optimal_qfilter(spec, p_form());
     spec.causality = CausalityForm::substituted;
-    const QFilterDesign substituted = design_optimal_qfilter(spec);
+    const QFilterDesign substituted = design_optimal_qfilter(spec, p_form());
     REQUIRE(plain.status == QFilterStatus::optimal);
     REQUIRE(positive.status == QFilterStatus::optimal);
     REQUIRE(substituted.status == QFilterStatus::optimal);
@@ -138,14 +145,14 @@ TEST_CASE("P form with and without the explicit P >= 0 block, rows and substitut
   // nk = 1 reference row (m = 1, f0 = 3000) is infeasible in every form.
   QFilterSpec bad = QFilterSpec::paper_notch(26400.0, 3000.0, 0.928600166963868, 1, 1);
   bad.lmi_form = LmiForm::p_form_with_positivity;
-  REQUIRE(design_optimal_qfilter(bad).status == QFilterStatus::infeasible);
+  REQUIRE(design_optimal_qfilter(bad, p_form()).status == QFilterStatus::infeasible);
 }
 
 TEST_CASE("sensitivity objectives: gamma is ||W (1 - z^-m Q)||_inf", "[qfilter][engine]") {
   QFilterSpec spec = QFilterSpec::paper_notch(26400.0, 1000.0, 0.952400111309246, 2, 16);
-  const QFilterDesign k_design = design_optimal_qfilter(spec);
+  const QFilterDesign k_design = design_optimal_qfilter(spec, p_form());
   spec.objective = QFilterObjective::sensitivity_hinf;
-  const QFilterDesign s_design = design_optimal_qfilter(spec);
+  const QFilterDesign s_design = design_optimal_qfilter(spec, p_form());
   REQUIRE(k_design.status == QFilterStatus::optimal);
   REQUIRE(s_design.status == QFilterStatus::optimal);
   CHECK(s_design.verification.objective_check == CheckOutcome::passed);
@@ -155,7 +162,7 @@ TEST_CASE("sensitivity objectives: gamma is ||W (1 - z^-m Q)||_inf", "[qfilter][
   // Weighted: W = 0.5 (1 + z^-1)/(1 - 0.2 z^-1), a stable low-pass weight.
   spec.objective = QFilterObjective::weighted_sensitivity_hinf;
   spec.weight = TransferFunction({0.5, 0.5}, {1.0, -0.2}, spec.sample_time());
-  const QFilterDesign w_design = design_optimal_qfilter(spec);
+  const QFilterDesign w_design = design_optimal_qfilter(spec, p_form());
   REQUIRE(w_design.status == QFilterStatus::optimal);
   CHECK(w_design.verification.objective_check == CheckOutcome::passed);
   require_verified(w_design);

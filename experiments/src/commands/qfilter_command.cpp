@@ -1,6 +1,8 @@
 // `qshape qfilter`: the optimal Q filter of the DSCC 2012 paper (Sec. 4) for the paper's notch
 // F_nf, or the closed-form Chen-Tomizuka band-pass Q, with an independent verification, JSON
 // output, the SDPA export of the same problem and an optional frequency-response table.
+// --backend structured (default) solves the reduced P-free form on the structured diagonal-sum
+// backend; --backend generic solves the P form of (18) on the generic engine, for cross-checks.
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -39,10 +41,14 @@ struct QFilterArguments {
   int m = 0;
   int nk = -1;
   std::vector<std::string> constraints;  // "HZ:DB"
+  // Filled by make_spec: where each constraint of the spec came from, for error messages.
+  std::vector<std::string> constraint_sources;
   std::string constraints_file;
   std::string objective = "k";
   std::string method = "optimal";
+  std::string backend = "structured";  // structured (reduced form) or generic (P form)
   std::string export_sdpa;
+  std::string export_form = "p";  // p or reduced
   std::string frequency_response;
   int points = 2000;
   int search_nk = -1;  // >= 0: on infeasibility, search the smallest feasible nk up to this
@@ -85,7 +91,8 @@ bool is_header(std::string a, std::string b) {
 
 // CSV `hz,db`: one constraint per line; an optional header line `hz,db`; blank lines and lines
 // starting with '#' are skipped. Errors name FILE:LINE.
-std::vector<MagnitudeConstraint> read_constraints_csv(const std::string& path) {
+std::vector<MagnitudeConstraint> read_constraints_csv(const std::string& path,
+                                                      std::vector<std::string>& sources) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("--constraints " + path + ": cannot open the file");
   std::vector<MagnitudeConstraint> out;
@@ -102,6 +109,7 @@ std::vector<MagnitudeConstraint> read_constraints_csv(const std::string& path) {
     const std::string a = trim(t.substr(0, comma)), b = trim(t.substr(comma + 1));
     if (out.empty() && is_header(a, b)) continue;
     out.push_back({parse_number(a, where + ": hz"), parse_number(b, where + ": db")});
+    sources.push_back("--constraints " + where);
   }
   if (out.empty()) throw std::invalid_argument("--constraints " + path + ": no constraints");
   return out;
@@ -114,7 +122,34 @@ double notch_alpha(const QFilterArguments& args) {
   return has_alpha ? args.alpha : filters::notch_alpha_from_bandwidth(args.bw, 1.0 / args.fs);
 }
 
-QFilterSpec make_spec(const QFilterArguments& args) {
+// QFilterSpec::validate() names spec fields; on the command line, name the flag that set them.
+std::string flag_for_field(const std::string& message, const std::vector<std::string>& sources) {
+  const std::string prefix = "QFilterSpec.";
+  if (message.rfind(prefix, 0) != 0) return "";
+  const std::string field = message.substr(prefix.size());
+  if (field.rfind("delay", 0) == 0) return "--m";
+  if (field.rfind("fir_order", 0) == 0) return "--nk";
+  if (field.rfind("sample_rate_hz", 0) == 0) return "--fs";
+  if (field.rfind("notch_", 0) == 0) return "--f0/--bw/--alpha";
+  if (field.rfind("constraints[", 0) == 0) {
+    const std::size_t index = std::stoul(field.substr(std::string("constraints[").size()));
+    if (index < sources.size()) return sources[index];
+  }
+  return "";
+}
+
+void validate_spec(const QFilterSpec& spec, const std::vector<std::string>& sources) {
+  try {
+    spec.validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string flag = flag_for_field(e.what(), sources);
+    if (flag.empty()) throw;
+    throw std::invalid_argument(flag + ": " + e.what());
+  }
+}
+
+QFilterSpec make_spec(QFilterArguments& args) {
+  if (!std::isfinite(args.f0)) throw std::invalid_argument("--f0: must be a finite frequency");
   const double alpha = notch_alpha(args);
   int nk = args.nk;
   if (args.method == "closed-form") {
@@ -122,11 +157,18 @@ QFilterSpec make_spec(const QFilterArguments& args) {
   } else if (nk < 0) {
     throw std::invalid_argument("--nk: required with --method optimal");
   }
+  if (!(args.f0 > 0.0 && args.f0 < 0.5 * args.fs))
+    throw std::invalid_argument("--f0: the notch centre must lie in (0, fs/2) = (0, " +
+                                std::to_string(0.5 * args.fs) + ") Hz");
   QFilterSpec spec = QFilterSpec::paper_notch(args.fs, args.f0, alpha, args.m, nk);
   std::vector<MagnitudeConstraint> constraints;
-  for (const std::string& c : args.constraints) constraints.push_back(parse_constraint_option(c));
+  args.constraint_sources.clear();
+  for (const std::string& c : args.constraints) {
+    constraints.push_back(parse_constraint_option(c));
+    args.constraint_sources.push_back("--constraint '" + c + "'");
+  }
   if (!args.constraints_file.empty()) {
-    const auto more = read_constraints_csv(args.constraints_file);
+    const auto more = read_constraints_csv(args.constraints_file, args.constraint_sources);
     constraints.insert(constraints.end(), more.begin(), more.end());
   }
   if (!constraints.empty()) spec.constraints = constraints;  // else the paper's -50 dB defaults
@@ -135,8 +177,49 @@ QFilterSpec make_spec(const QFilterArguments& args) {
   } else if (args.objective != "k") {
     throw std::invalid_argument("--objective: expected k or sensitivity");
   }
-  spec.validate();
+  validate_spec(spec, args.constraint_sources);
   return spec;
+}
+
+filters::QFilterSolveOptions solve_options(const QFilterArguments& args) {
+  filters::QFilterSolveOptions options;
+  if (args.backend == "structured") {
+    options.formulation = filters::QFilterFormulation::reduced;  // solver.backend automatic:
+  } else if (args.backend == "generic") {                        // default_reduced_backend()
+    options.formulation = filters::QFilterFormulation::p_form;
+  } else {
+    throw std::invalid_argument("--backend: expected structured or generic, got '" + args.backend +
+                                "'");
+  }
+  return options;
+}
+
+// Writes the chosen form as SDPA sparse text, with comment lines saying what the file holds.
+void export_sdpa(const QFilterArguments& args, const QFilterSpec& spec) {
+  std::ostringstream text;
+  if (args.export_form == "p") {
+    // Causality substituted and each SOC(3) written as a 2x2 PSD block; variables are
+    // [k_{m+1} .. k_{nk+1}, gamma, svec(P)] (see build_qfilter_sdpa_problem).
+    text << "* qshape qfilter, P form of (18): variables [k_" << spec.delay + 1 << " .. k_"
+         << spec.fir_order + 1 << ", gamma, svec(P)]; the optimal value is +gamma\n";
+    solver::io::write_sdpa(filters::build_qfilter_sdpa_problem(spec).problem, text);
+  } else if (args.export_form == "reduced") {
+    const filters::QFilterReducedProblem reduced = filters::build_qfilter_reduced_problem(spec);
+    const filters::QFilterReducedSdpaDual dual = filters::build_qfilter_reduced_sdpa_dual(reduced);
+    text << "* qshape qfilter, reduced (P-free) form, written as its conic DUAL: variables are "
+            "the multipliers of its "
+         << dual.equality_multipliers << " equality rows, then 3 per magnitude constraint\n"
+         << "* SIGN: the optimal value of this SDPA problem is MINUS gamma (objValPrimal = "
+            "-gamma)\n";
+    solver::io::write_sdpa(dual.problem, text);
+  } else {
+    throw std::invalid_argument("--export-form: expected p or reduced, got '" + args.export_form +
+                                "'");
+  }
+  std::ofstream out(args.export_sdpa, std::ios::binary);
+  if (!out) throw std::invalid_argument("--export-sdpa " + args.export_sdpa + ": cannot write");
+  out << text.str();
+  if (!out) throw std::invalid_argument("--export-sdpa " + args.export_sdpa + ": write error");
 }
 
 nlohmann::json number_or_null(double v) {
@@ -179,6 +262,10 @@ nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smal
       {"q_den", den},
       {"iterations", d.iterations},
       {"solve_time_s", d.solve_time_s},
+      {"formulation", d.method == filters::QFilterMethod::optimal
+                          ? nlohmann::json(std::string(filters::to_string(d.formulation)))
+                          : nlohmann::json(nullptr)},
+      {"solver_backend", d.solver_backend},
   };
   if (filters::has_design(d.status)) {
     out["verification"] = {
@@ -189,6 +276,7 @@ nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smal
         {"constraints_check", std::string(filters::to_string(v.constraints_check))},
         {"causality_residual", number_or_null(v.causality_residual)},
         {"causality_check", std::string(filters::to_string(v.causality_check))},
+        {"lmi_certificate", std::string(filters::to_string(v.lmi_certificate))},
         {"lmi_max_eigenvalue", number_or_null(v.lmi_max_eigenvalue)},
         {"lmi_check", std::string(filters::to_string(v.lmi_check))}};
   }
@@ -223,9 +311,11 @@ void print_summary(const QFilterSpec& spec, const QFilterDesign& d, int smallest
             << ", denominator degree " << d.q.denominator().degree() << "\n";
   if (d.method == filters::QFilterMethod::optimal)
     std::cout << "solver: " << d.iterations << " iterations, " << d.solve_time_s << " s ("
-              << d.solver_backend << ")\n";
+              << filters::to_string(d.formulation) << " form, " << d.solver_backend
+              << " backend)\n";
   std::cout << std::setprecision(3) << "verification: " << filters::to_string(v.overall())
-            << " (causality residual " << v.causality_residual << ", LMI max eigenvalue "
+            << " (causality residual " << v.causality_residual << ", "
+            << filters::to_string(v.lmi_certificate) << " LMI max eigenvalue "
             << v.lmi_max_eigenvalue << ")\n";
 }
 
@@ -245,21 +335,19 @@ void write_frequency_response(const std::string& path, const QFilterSpec& spec,
   }
 }
 
-ExitCode run_qfilter(const QFilterArguments& args) {
+ExitCode run_qfilter(QFilterArguments args) {
   const QFilterSpec spec = make_spec(args);
   if (args.method != "optimal" && args.method != "closed-form")
     throw std::invalid_argument("--method: expected optimal or closed-form");
+  const filters::QFilterSolveOptions options = solve_options(args);
   if (!args.export_sdpa.empty()) {
     if (args.method != "optimal")
       throw std::invalid_argument("--export-sdpa: needs --method optimal");
-    // Causality substituted and each SOC(3) written as a 2x2 PSD block; variables are
-    // [k_{m+1} .. k_{nk+1}, gamma, svec(P)] (see build_qfilter_sdpa_problem).
-    solver::io::write_sdpa_file(filters::build_qfilter_sdpa_problem(spec).problem,
-                                args.export_sdpa);
+    export_sdpa(args, spec);
   }
   QFilterDesign design;
   if (args.method == "optimal") {
-    design = filters::design_optimal_qfilter(spec);
+    design = filters::design_optimal_qfilter(spec, options);
   } else {
     design = filters::design_chen_tomizuka_bandpass(spec.sample_rate_hz, args.f0, notch_alpha(args),
                                                     spec.delay, spec.constraints);
@@ -267,7 +355,7 @@ ExitCode run_qfilter(const QFilterArguments& args) {
   int smallest = -2;  // not searched
   if (args.search_nk >= 0 && (design.status == QFilterStatus::infeasible ||
                               design.status == QFilterStatus::almost_infeasible))
-    smallest = filters::find_smallest_feasible_fir_order(spec, args.search_nk).fir_order;
+    smallest = filters::find_smallest_feasible_fir_order(spec, args.search_nk, options).fir_order;
   if (!args.frequency_response.empty() && filters::has_design(design.status))
     write_frequency_response(args.frequency_response, spec, design, args.points);
   if (args.json) {
@@ -310,8 +398,16 @@ void register_qfilter_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--method", args->method,
                   "optimal (conic engine) or closed-form (Chen-Tomizuka band-pass)")
       ->check(CLI::IsMember({"optimal", "closed-form"}));
+  cmd->add_option("--backend", args->backend,
+                  "structured: reduced P-free form on the diagonal-sum backend (default); "
+                  "generic: P form of (18) on the generic engine (cross-check)")
+      ->check(CLI::IsMember({"structured", "generic"}));
   cmd->add_option("--export-sdpa", args->export_sdpa,
-                  "Write the same problem as an SDPA sparse file (.dat-s) for CSDP/SDPA");
+                  "Write the problem as an SDPA sparse file (.dat-s) for CSDP/SDPA");
+  cmd->add_option("--export-form", args->export_form,
+                  "Form written by --export-sdpa: p (P form, optimum +gamma, default) or reduced "
+                  "(conic dual of the reduced form, optimum -gamma)")
+      ->check(CLI::IsMember({"p", "reduced"}));
   cmd->add_option("--frequency-response", args->frequency_response,
                   "Write hz,q_db,sensitivity_db (|Q| and |1 - z^-m Q|) to this CSV");
   cmd->add_option("--points", args->points, "Points of --frequency-response (default 2000)");

@@ -1,5 +1,7 @@
-// The optimal Q filter solved by the conic engine, and the search for the smallest feasible nk.
+// The optimal Q filter solved by the conic engine (reduced or P form), and the search for the
+// smallest feasible nk.
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 #include "qshape/filters/qdesign/qfilter_design.hpp"
@@ -15,7 +17,10 @@ Feasibility feasibility(const QFilterSpec& spec, int fir_order, const QFilterSol
   QFilterSpec trial = spec;
   trial.fir_order = fir_order;
   const QFilterConicProblem built = build_qfilter_feasibility_problem(trial);
-  const solver::SolveResult r = solver::solve(built.problem, options.solver);
+  solver::Options solver_options = options.solver;
+  if (solver_options.backend == solver::BackendKind::diagonal_sum)
+    solver_options.backend = solver::BackendKind::automatic;  // no diagonal-sum structure here
+  const solver::SolveResult r = solver::solve(built.problem, solver_options);
   last_status = qfilter_status_from_solver(r.status);
   switch (last_status) {
     case QFilterStatus::optimal:
@@ -29,18 +34,48 @@ Feasibility feasibility(const QFilterSpec& spec, int fir_order, const QFilterSol
   }
 }
 
-}  // namespace
-
-QFilterDesign design_optimal_qfilter(const QFilterSpec& spec, const QFilterSolveOptions& options) {
-  options.validate();
-  const QFilterConicProblem built = build_qfilter_problem(spec);
-  const solver::SolveResult r = solver::solve(built.problem, options.solver);
-  QFilterDesign design = design_from_solution(built, qfilter_status_from_solver(r.status), r.x,
-                                              r.iterations, r.solve_time_s);
+// Adds the solver's reason when there is no design and no infeasibility certificate.
+void explain_failure(const solver::SolveResult& r, QFilterDesign& design) {
   design.solver_backend = r.backend;
   if (!has_design(design.status) && design.status != QFilterStatus::infeasible &&
       design.status != QFilterStatus::almost_infeasible)
     design.message += ": " + r.message;
+}
+
+}  // namespace
+
+solver::BackendKind default_reduced_backend() {
+  return solver::BackendKind::diagonal_sum;
+}
+
+void QFilterSolveOptions::validate() const {
+  solver.validate();
+  if (formulation != QFilterFormulation::reduced && formulation != QFilterFormulation::p_form)
+    throw std::invalid_argument("options.formulation: unknown value");
+  if (formulation == QFilterFormulation::p_form &&
+      solver.backend == solver::BackendKind::diagonal_sum)
+    throw std::invalid_argument(
+        "options.solver.backend: diagonal_sum applies to the reduced formulation only");
+}
+
+QFilterDesign design_optimal_qfilter(const QFilterSpec& spec, const QFilterSolveOptions& options) {
+  options.validate();
+  if (options.formulation == QFilterFormulation::p_form) {
+    const QFilterConicProblem built = build_qfilter_problem(spec);
+    const solver::SolveResult r = solver::solve(built.problem, options.solver);
+    QFilterDesign design = design_from_solution(built, qfilter_status_from_solver(r.status), r.x,
+                                                r.iterations, r.solve_time_s);
+    explain_failure(r, design);
+    return design;
+  }
+  // With BackendKind::automatic the engine detects the diagonal-sum structure itself
+  // (select_backend gives default_reduced_backend()), and keeps its one safeguard: a small
+  // system whose refined structured solves lose accuracy near the end goes on with dense.
+  const QFilterReducedProblem built = build_qfilter_reduced_problem(spec);
+  const solver::SolveResult r = solver::solve(built.problem, options.solver);
+  QFilterDesign design = design_from_solution(built, qfilter_status_from_solver(r.status), r.x,
+                                              r.iterations, r.solve_time_s);
+  explain_failure(r, design);
   return design;
 }
 

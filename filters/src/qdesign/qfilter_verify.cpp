@@ -9,6 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "qdesign/magnitude_touchup.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/systems/norms.hpp"
 
@@ -29,6 +30,16 @@ Polynomial taps_polynomial(const Eigen::VectorXd& taps) {
 TransferFunction sensitivity_factor(const TransferFunction& q, int delay) {
   const Polynomial num = q.denominator() - Polynomial::delay(delay) * q.numerator();
   return TransferFunction(num, q.denominator(), q.sample_time());
+}
+
+// ||h||_inf, or NaN when the level-set routine fails (its check then fails instead of the whole
+// design throwing: a verification must report, not abort).
+double hinf_norm_or_nan(const TransferFunction& h) {
+  try {
+    return hinf_norm(h).value;
+  } catch (const std::runtime_error&) {
+    return kNan;
+  }
 }
 
 std::string format_db(double db) {
@@ -125,6 +136,28 @@ std::string_view to_string(QFilterMethod method) {
   return "unknown";
 }
 
+std::string_view to_string(QFilterFormulation formulation) {
+  switch (formulation) {
+    case QFilterFormulation::reduced:
+      return "reduced";
+    case QFilterFormulation::p_form:
+      return "p_form";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(LmiCertificate certificate) {
+  switch (certificate) {
+    case LmiCertificate::none:
+      return "none";
+    case LmiCertificate::bounded_real_18:
+      return "bounded_real_18";
+    case LmiCertificate::reduced_fir_kyp:
+      return "reduced_fir_kyp";
+  }
+  return "unknown";
+}
+
 std::string_view to_string(CheckOutcome outcome_value) {
   switch (outcome_value) {
     case CheckOutcome::passed:
@@ -163,7 +196,7 @@ void verify_qfilter(const QFilterSpec& spec, QFilterDesign& design) {
   // ||K||_inf by the certified level-set routine.
   if (has_taps) {
     const TransferFunction k(taps_polynomial(design.taps), Polynomial{1.0}, spec.sample_time());
-    v.hinf_k = hinf_norm(k).value;
+    v.hinf_k = hinf_norm_or_nan(k);
     v.hinf_k_relative_error = std::abs(v.hinf_k - design.gamma) / std::abs(design.gamma);
     if (optimal_method && spec.objective == QFilterObjective::k_hinf)
       v.hinf_k_check = outcome(v.hinf_k_relative_error <= 1e-6);
@@ -175,7 +208,7 @@ void verify_qfilter(const QFilterSpec& spec, QFilterDesign& design) {
   TransferFunction s = sensitivity_factor(design.q, spec.delay);
   const bool weighted = spec.objective == QFilterObjective::weighted_sensitivity_hinf;
   if (weighted && spec.weight) s = series(s, *spec.weight);
-  v.hinf_sensitivity_factor = hinf_norm(s).value;
+  v.hinf_sensitivity_factor = hinf_norm_or_nan(s);
   if (optimal_method && spec.objective != QFilterObjective::k_hinf)
     v.objective_check =
         outcome(std::abs(v.hinf_sensitivity_factor - design.gamma) <= 1e-6 * design.gamma);
@@ -207,25 +240,43 @@ void verify_qfilter(const QFilterSpec& spec, QFilterDesign& design) {
   } else {
     v.causality_residual = kNan;
   }
-  // The LMI (18) at the returned P.
-  const BrlRealisation real = objective_realisation(spec);
-  if (optimal_method && has_taps && design.p.rows() == real.states() &&
-      design.p.cols() == real.states()) {
-    const Eigen::MatrixXd m = brl_lmi(real, design.taps, design.gamma, design.p);
-    v.lmi_max_eigenvalue = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m, Eigen::EigenvaluesOnly)
-                               .eigenvalues()
-                               .maxCoeff();
-    v.lmi_check = outcome(v.lmi_max_eigenvalue <= 1e-7 * design.gamma);
-  } else {
-    v.lmi_max_eigenvalue = kNan;
+  // The certificate LMI at the returned P: (18), except for the reduced form of the sensitivity
+  // objectives, whose P belongs to the FIR KYP certificate of g / a (qfilter_reduced_problem.hpp).
+  v.lmi_max_eigenvalue = kNan;
+  if (optimal_method && has_taps && design.p.size() > 0) {
+    Eigen::MatrixXd m;
+    if (design.formulation == QFilterFormulation::reduced &&
+        spec.objective != QFilterObjective::k_hinf) {
+      const int l = reduced_fir_factors(spec).fir_length;
+      if (design.p.rows() == l - 1 && design.p.cols() == l - 1) {
+        m = reduced_certificate_lmi(spec, design.taps, design.gamma, design.p);
+        v.lmi_certificate = LmiCertificate::reduced_fir_kyp;
+      }
+    } else {
+      const BrlRealisation real = objective_realisation(spec);
+      if (design.p.rows() == real.states() && design.p.cols() == real.states()) {
+        m = brl_lmi(real, design.taps, design.gamma, design.p);
+        v.lmi_certificate = LmiCertificate::bounded_real_18;
+      }
+    }
+    if (m.size() > 0) {
+      v.lmi_max_eigenvalue =
+          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m, Eigen::EigenvaluesOnly)
+              .eigenvalues()
+              .maxCoeff();
+      v.lmi_check = outcome(v.lmi_max_eigenvalue <= 1e-7 * design.gamma);
+    } else {
+      v.lmi_check = CheckOutcome::failed;  // a P of the wrong size is not a certificate
+    }
   }
   design.verification = v;
 }
 
-QFilterDesign design_from_solution(const QFilterConicProblem& built, QFilterStatus status,
-                                   const Eigen::VectorXd& x, int solver_iterations,
-                                   double solve_time_s) {
-  const QFilterSpec& spec = built.spec;
+namespace {
+
+// The fields every optimal design shares; with no design, the message says why.
+QFilterDesign start_design(const QFilterSpec& spec, QFilterStatus status, int solver_iterations,
+                           double solve_time_s) {
   QFilterDesign design;
   design.method = QFilterMethod::optimal;
   design.status = status;
@@ -241,20 +292,60 @@ QFilterDesign design_from_solution(const QFilterConicProblem& built, QFilterStat
       design.message = "no design: solver status " + std::string(to_string(status));
     }
     design.gamma = kNan;
-    return design;
   }
-  if (x.size() != built.problem.num_variables())
-    throw std::invalid_argument("x: expected " + std::to_string(built.problem.num_variables()) +
-                                " entries, got " + std::to_string(x.size()));
-  design.taps = built.taps(x);
-  design.gamma = built.gamma(x);
-  design.p = built.p(x);
+  return design;
+}
+
+void finish_design(const QFilterSpec& spec, QFilterDesign& design) {
+  const detail::MagnitudeTouchup touchup = detail::touch_up_magnitude_bounds(spec, design.taps);
+  design.taps = touchup.taps;
+  design.bound_restoration_l1 = touchup.taps_change_l1;
   design.q = q_from_taps(spec.notch_numerator, spec.notch_denominator, spec.delay, design.taps,
                          spec.sample_time());
   verify_qfilter(spec, design);
-  design.message = status == QFilterStatus::optimal ? "optimal" : "solver met reduced tolerances";
+  design.message =
+      design.status == QFilterStatus::optimal ? "optimal" : "solver met reduced tolerances";
+  if (touchup.corrected_constraints > 0)
+    design.message += "; " + std::to_string(touchup.corrected_constraints) +
+                      " magnitude bound(s) restored exactly (taps moved by " +
+                      format_db(touchup.taps_change_l1) + " in l1)";
   if (design.verification.overall() == CheckOutcome::failed)
     design.message += "; WARNING: a verification check failed (see verification)";
+}
+
+void require_size(const Eigen::VectorXd& x, solver::Index expected) {
+  if (x.size() != expected)
+    throw std::invalid_argument("x: expected " + std::to_string(expected) + " entries, got " +
+                                std::to_string(x.size()));
+}
+
+}  // namespace
+
+QFilterDesign design_from_solution(const QFilterConicProblem& built, QFilterStatus status,
+                                   const Eigen::VectorXd& x, int solver_iterations,
+                                   double solve_time_s) {
+  QFilterDesign design = start_design(built.spec, status, solver_iterations, solve_time_s);
+  design.formulation = QFilterFormulation::p_form;
+  if (!has_design(status)) return design;
+  require_size(x, built.problem.num_variables());
+  design.taps = built.taps(x);
+  design.gamma = built.gamma(x);
+  design.p = built.p(x);
+  finish_design(built.spec, design);
+  return design;
+}
+
+QFilterDesign design_from_solution(const QFilterReducedProblem& built, QFilterStatus status,
+                                   const Eigen::VectorXd& x, int solver_iterations,
+                                   double solve_time_s) {
+  QFilterDesign design = start_design(built.spec, status, solver_iterations, solve_time_s);
+  design.formulation = QFilterFormulation::reduced;
+  if (!has_design(status)) return design;
+  require_size(x, built.problem.num_variables());
+  design.taps = built.taps(x);
+  design.gamma = built.gamma(x);
+  design.p = built.p(x);
+  finish_design(built.spec, design);
   return design;
 }
 

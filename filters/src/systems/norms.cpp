@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -48,7 +49,8 @@ BalancedModel balanced(const StateSpace& sys) {
 // The pencil comes from eliminating u and y from the zero equations of gamma^2 I - G~(z) G(z)
 // (G~(z) = G(1/z)^T); every unit-circle eigenvalue e^{jw} is a frequency with sigma(G) = gamma.
 // A loose acceptance radius only adds spurious candidates, which the caller tolerates.
-std::vector<double> crossing_angles(const BalancedModel& m, double gamma) {
+// Returns nullopt when the QZ iteration does not converge (the caller moves the level).
+std::optional<std::vector<double>> crossing_angles(const BalancedModel& m, double gamma) {
   const Eigen::Index n = m.a.rows(), inputs = m.b.cols();
   const double root = std::sqrt(gamma);
   const MatrixXd b = m.b / root, c = m.c / root, d = m.d / gamma;
@@ -65,10 +67,12 @@ std::vector<double> crossing_angles(const BalancedModel& m, double gamma) {
   big_n.topLeftCorner(n, n).setIdentity();
   big_n.bottomLeftCorner(n, n) = c.transpose() * s * c;
   big_n.bottomRightCorner(n, n) = f.transpose();
-  Eigen::GeneralizedEigenSolver<MatrixXd> qz(big_m, big_n, false);
-  if (qz.info() != Eigen::Success) {
-    throw std::runtime_error("hinf_norm: QZ iteration on the level-set pencil did not converge");
-  }
+  // Eigen's default of 400 sweeps per deflation is too few for some pencils of nilpotent (FIR)
+  // models, whose eigenvalues at 0 and infinity cluster; 40 per eigenvalue is LAPACK's budget.
+  Eigen::GeneralizedEigenSolver<MatrixXd> qz;
+  qz.setMaxIterations(std::max<Eigen::Index>(400, 40 * 2 * n));
+  qz.compute(big_m, big_n, false);
+  if (qz.info() != Eigen::Success) return std::nullopt;
   constexpr double radius_tolerance = 1e-7;
   std::vector<double> angles;
   for (Eigen::Index k = 0; k < 2 * n; ++k) {
@@ -167,8 +171,17 @@ HinfResult hinf_norm(const StateSpace& sys, const HinfOptions& options) {
   const double d_norm = sys.d().size() == 0 ? 0.0 : sys.d().operatorNorm();
   const BalancedModel model = balanced(sys);
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
-    const double level = std::max(peak.value, d_norm) * (1.0 + 2.0 * options.relative_tolerance);
-    std::vector<double> points = crossing_angles(model, level);
+    double level = std::max(peak.value, d_norm) * (1.0 + 2.0 * options.relative_tolerance);
+    // A QZ failure is a property of one pencil, not of the model: a level a hair higher (still a
+    // valid upper bound once certified) gives a different pencil.
+    std::optional<std::vector<double>> crossings = crossing_angles(model, level);
+    for (int nudge = 1; !crossings && nudge <= 4; ++nudge) {
+      level *= 1.0 + 1e-3 * options.relative_tolerance;
+      crossings = crossing_angles(model, level);
+    }
+    if (!crossings)
+      throw std::runtime_error("hinf_norm: QZ iteration on the level-set pencil did not converge");
+    std::vector<double> points = std::move(*crossings);
     points.push_back(0.0);
     points.push_back(pi);
     std::sort(points.begin(), points.end());

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "qshape/filters/qdesign/qfilter_problem.hpp"
+#include "qshape/filters/qdesign/qfilter_reduced_problem.hpp"
 #include "qshape/filters/qdesign/qfilter_spec.hpp"
 #include "qshape/filters/systems/transfer_function.hpp"
 #include "qshape/solver/settings.hpp"
@@ -40,6 +41,21 @@ enum class QFilterMethod {
 };
 std::string_view to_string(QFilterMethod method);
 
+// Which conic form of the optimal problem is solved.
+enum class QFilterFormulation {
+  reduced,  // P-free: one PSD matrix with diagonal-sum rows (qfilter_reduced_problem.hpp)
+  p_form,   // the BRL LMI (18) with P as variables (qfilter_problem.hpp)
+};
+std::string_view to_string(QFilterFormulation formulation);
+
+// Which LMI the verification evaluated at the returned P.
+enum class LmiCertificate {
+  none,             // no P (closed forms, no design)
+  bounded_real_18,  // the BRL LMI (18) of objective_realisation(spec) (brl_lmi)
+  reduced_fir_kyp,  // reduced_certificate_lmi: [Phi'PPhi - E'PE - gamma a~a~', Jg; ., -gamma]
+};
+std::string_view to_string(LmiCertificate certificate);
+
 enum class CheckOutcome { passed, failed, not_applicable };
 std::string_view to_string(CheckOutcome outcome);
 
@@ -64,8 +80,10 @@ struct QFilterVerification {
   // max_i<m |coefficient of z^-i of A_nf - B_nf K|, and the check <= 1e-12 (scaled by max|A_nf|).
   double causality_residual = 0.0;
   CheckOutcome causality_check = CheckOutcome::not_applicable;
-  // Largest eigenvalue of the LMI (18) at the returned taps, gamma and P (NaN without P), and
-  // the check <= 1e-7 gamma.
+  // Largest eigenvalue of the certificate LMI at the returned taps, gamma and P (NaN without P),
+  // and the check <= 1e-7 gamma. The LMI is (18) for the P form and for the reduced form of
+  // k_hinf (the same P), and reduced_certificate_lmi for the reduced sensitivity objectives.
+  LmiCertificate lmi_certificate = LmiCertificate::none;
   double lmi_max_eigenvalue = 0.0;
   CheckOutcome lmi_check = CheckOutcome::not_applicable;
 
@@ -81,13 +99,20 @@ struct QFilterDesign {
   int delay = 0;         // m
   Eigen::VectorXd taps;  // k_1 .. k_{nk+1} (empty for binomial_lowpass)
   double gamma = 0.0;    // the solver's optimum (optimal), else ||K||_inf (NaN w/o K)
-  Eigen::MatrixXd p;     // P of (18) (optimal method only)
+  // P of the certificate LMI (optimal method only): of (18), N x N (P form, or reduced k_hinf),
+  // or of reduced_certificate_lmi, (L-1) x (L-1) (reduced sensitivity objectives).
+  Eigen::MatrixXd p;
+  QFilterFormulation formulation = QFilterFormulation::p_form;  // which form gave gamma and P
   // Q = z^m (A_nf - B_nf K) / A_nf with the first m (zero) numerator coefficients dropped.
   // Meaningful only when has_design(status).
   TransferFunction q = TransferFunction::gain(0.0, 1.0);
   int iterations = 0;          // solver iterations (0 for closed forms)
   double solve_time_s = 0.0;   // solver wall clock (0 for closed forms)
   std::string solver_backend;  // which KKT backend, for benchmarks
+  // Optimal method: ||delta theta||_1 of the least-norm change of the free taps that restored
+  // violated bounds (19) exactly after the solve (0 when none was violated). ||K||_inf moved by
+  // at most this much; the solver misses a bound by ~1e-10 absolute, which matters at -100 dB.
+  double bound_restoration_l1 = 0.0;
   QFilterVerification verification;
 };
 
@@ -106,12 +131,30 @@ QFilterDesign design_from_solution(const QFilterConicProblem& built, QFilterStat
                                    const Eigen::VectorXd& x, int solver_iterations = 0,
                                    double solve_time_s = 0.0);
 
+// The same for a solution x of the reduced problem (from any solver): taps = T^+ g with (15)
+// restored exactly, gamma = x_c, P by the diagonal recursion, formulation = reduced.
+QFilterDesign design_from_solution(const QFilterReducedProblem& built, QFilterStatus status,
+                                   const Eigen::VectorXd& x, int solver_iterations = 0,
+                                   double solve_time_s = 0.0);
+
+// The KKT backend the engine's automatic selection picks for the reduced form: the structured
+// diagonal-sum backend (qshape/solver/diagonal_sum_structure.hpp).
+solver::BackendKind default_reduced_backend();
+
 struct QFilterSolveOptions {
-  solver::Options solver{};  // engine options (defaults of settings.hpp)
-  void validate() const { solver.validate(); }
+  // Engine options (defaults of settings.hpp). solver.backend = automatic (the default) means
+  // select_backend(): default_reduced_backend() for the reduced form, with the engine's switch to
+  // dense for a small system (order <= 1000) whose structured solves lose accuracy near the end
+  // (SolveResult::message says so); any other value is used as given, without that switch
+  // (diagonal_sum applies to the reduced form only).
+  solver::Options solver{};
+  QFilterFormulation formulation = QFilterFormulation::reduced;
+  // Throws std::invalid_argument naming the field ("options.<field>").
+  void validate() const;
 };
 
-// The optimal Q filter of paper Sec. 4 for `spec`, solved by the conic engine.
+// The optimal Q filter of paper Sec. 4 for `spec`, solved by the conic engine in the chosen
+// formulation (both give the same gamma). design.solver_backend names the KKT backend.
 // std::invalid_argument for a bad spec; infeasibility is a status.
 QFilterDesign design_optimal_qfilter(const QFilterSpec& spec,
                                      const QFilterSolveOptions& options = {});
@@ -125,8 +168,9 @@ struct FirOrderSearch {
 // Smallest nk in [max(spec.delay - 1, 0), max_fir_order] for which the magnitude bounds and
 // causality can be met. Feasibility grows with nk (a zero tap can be appended), so the search
 // doubles nk and then bisects, solving only the small feasibility SOCP
-// (build_qfilter_feasibility_problem) each time. spec.fir_order is ignored. A solve that ends
-// neither optimal nor infeasible stops the search with fir_order = -1 and that last_status.
+// (build_qfilter_feasibility_problem) each time (options.formulation does not apply, and a
+// diagonal_sum backend is replaced by automatic there). spec.fir_order is ignored. A solve that
+// ends neither optimal nor infeasible stops the search with fir_order = -1 and that last_status.
 FirOrderSearch find_smallest_feasible_fir_order(const QFilterSpec& spec, int max_fir_order,
                                                 const QFilterSolveOptions& options = {});
 

@@ -1,0 +1,207 @@
+// `qshape qfilter` driven in-process through its CLI11 registration, with the error handling of
+// src/main.cpp (CLI11 parse errors and std::invalid_argument -> exit code 2): the --json keys of
+// issue 4, bad input naming the flag, the structured and generic backends agreeing, and the SDPA
+// exports of both forms.
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "commands/commands.hpp"
+#include "qshape/solver/io/sdpa_format.hpp"
+#include "qshape/solver/solve.hpp"
+#include "test_data.hpp"
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Captures std::cout / std::cerr for the lifetime of the object.
+class CaptureStreams {
+ public:
+  CaptureStreams()
+      : old_out_(std::cout.rdbuf(out_.rdbuf())), old_err_(std::cerr.rdbuf(err_.rdbuf())) {}
+  ~CaptureStreams() {
+    std::cout.rdbuf(old_out_);
+    std::cerr.rdbuf(old_err_);
+  }
+  CaptureStreams(const CaptureStreams&) = delete;
+  CaptureStreams& operator=(const CaptureStreams&) = delete;
+  std::ostringstream& out() { return out_; }
+  std::ostringstream& err() { return err_; }
+
+ private:
+  std::ostringstream out_, err_;
+  std::streambuf* old_out_;
+  std::streambuf* old_err_;
+};
+
+// `qshape qfilter <args>` as src/main.cpp runs it.
+CliRun run_qfilter(const std::vector<std::string>& args) {
+  using qshape::cli::ExitCode;
+  CLI::App app{"qshape"};
+  app.require_subcommand(1);
+  qshape::cli::CommandContext context;
+  qshape::cli::register_qfilter_command(app, context);
+  std::vector<std::string> storage = {"qshape", "qfilter"};
+  storage.insert(storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& s : storage) argv.push_back(s.data());
+  CliRun run;
+  {
+    CaptureStreams capture;
+    try {
+      app.parse(static_cast<int>(argv.size()), argv.data());
+      run.exit_code = qshape::cli::to_int(context.exit_code);
+    } catch (const CLI::ParseError& e) {
+      const int rc = app.exit(e, capture.out(), capture.err());
+      run.exit_code = rc == 0 ? 0 : qshape::cli::to_int(ExitCode::bad_input);
+    } catch (const std::invalid_argument& e) {
+      capture.err() << "qshape: error: " << e.what() << "\n";
+      run.exit_code = qshape::cli::to_int(ExitCode::bad_input);
+    }
+    run.out = capture.out().str();
+    run.err = capture.err().str();
+  }
+  return run;
+}
+
+const std::vector<std::string> kPaper = {"--fs", "26400", "--f0", "1000",
+                                         "--bw", "400",   "--m",  "2"};
+
+std::vector<std::string> paper(std::vector<std::string> extra) {
+  std::vector<std::string> a = kPaper;
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+std::filesystem::path temp_file(const std::string& name) {
+  static std::atomic<int> counter{0};
+  return std::filesystem::temp_directory_path() /
+         ("qshape_qfilter_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) +
+          "_" + name);
+}
+
+}  // namespace
+
+TEST_CASE("qfilter --json has the keys of issue 4 and the reference optimum", "[cli][qfilter]") {
+  QSHAPE_REQUIRE_SHARED(csv, "qfilter/reference.csv");  // row fs 26400 f0 1000 m 2 nk 8
+  const CliRun run = run_qfilter(paper({"--nk", "8", "--json"}));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  for (const char* key :
+       {"status", "gamma", "hinf_k", "hinf_sensitivity_factor", "constraints", "taps", "q_num",
+        "q_den", "iterations", "solve_time_s", "formulation", "solver_backend"})
+    CHECK(j.contains(key));
+  CHECK(j["status"] == "optimal");
+  CHECK(j["formulation"] == "reduced");
+  CHECK(j["solver_backend"] == "diagonal_sum");
+  CHECK(j["verification"]["lmi_certificate"] == "bounded_real_18");
+  CHECK(j["gamma"].get<double>() == Approx(1.07241421).epsilon(1e-6));  // reference.csv line 5
+  CHECK(j["hinf_k"].get<double>() == Approx(1.07241421).epsilon(1e-6));
+  CHECK(j["taps"].size() == 9);
+  REQUIRE(j["constraints"].size() == 2);
+  for (const auto& c : j["constraints"]) {
+    CHECK(c.contains("hz"));
+    CHECK(c["limit_db"] == -50.0);
+    CHECK(c["achieved_db"].get<double>() <= -50.0 + 1e-5);
+  }
+}
+
+TEST_CASE("qfilter bad input: exit code 2 and a message naming the flag", "[cli][qfilter]") {
+  struct Case {
+    std::vector<std::string> args;
+    std::string flag;
+  };
+  const std::filesystem::path csv = temp_file("bad.csv");
+  {
+    std::ofstream out(csv);
+    out << "hz,db\n0,-50\n20000,-40\n";
+  }
+  const std::vector<Case> cases = {
+      {paper({"--nk", "4", "--m", "7"}), "--m"},                                // m > nk + 1
+      {paper({"--nk", "8", "--constraint", "0:nan"}), "--constraint '0:nan'"},  // eps NaN
+      {paper({"--nk", "8", "--constraint", "14000:-50"}),
+       "--constraint '14000:-50'"},  // above Nyquist 13200
+      {paper({"--nk", "8", "--constraints", csv.string()}),
+       "--constraints " + csv.string() + ":3"},  // above Nyquist, named FILE:LINE
+      {paper({"--nk", "8", "--backend", "fast"}), "--backend"},
+      {paper({"--nk", "8", "--export-sdpa", "x.dat-s", "--export-form", "dual"}), "--export-form"},
+      {{"--fs", "26400", "--f0", "20000", "--bw", "400", "--m", "2", "--nk", "8"}, "--f0"},
+  };
+  for (const Case& c : cases) {
+    const CliRun run = run_qfilter(c.args);
+    INFO("expected flag " << c.flag << "; stderr: " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(run.err.find(c.flag) != std::string::npos);
+  }
+  std::filesystem::remove(csv);
+}
+
+TEST_CASE("qfilter --backend generic and structured agree", "[cli][qfilter]") {
+  for (const char* objective : {"k", "sensitivity"}) {
+    const auto args = paper({"--nk", "12", "--objective", objective, "--json"});
+    std::vector<std::string> structured = args, generic = args;
+    structured.insert(structured.end(), {"--backend", "structured"});
+    generic.insert(generic.end(), {"--backend", "generic"});
+    const CliRun a = run_qfilter(structured);
+    const CliRun b = run_qfilter(generic);
+    INFO(a.err << b.err);
+    REQUIRE(a.exit_code == 0);
+    REQUIRE(b.exit_code == 0);
+    const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+    CHECK(ja["formulation"] == "reduced");
+    CHECK(jb["formulation"] == "p_form");
+    CHECK(jb["solver_backend"] != "diagonal_sum");
+    const double ga = ja["gamma"].get<double>(), gb = jb["gamma"].get<double>();
+    std::printf("qfilter cli --objective %s: structured %.10f generic %.10f rel %.2e\n", objective,
+                ga, gb, std::abs(ga - gb) / gb);
+    CHECK(std::abs(ga - gb) <= 1e-7 * gb);
+    CHECK(ja["verification"]["overall"] == "passed");
+    CHECK(jb["verification"]["overall"] == "passed");
+  }
+}
+
+TEST_CASE("qfilter --export-sdpa writes the P form (+gamma) and the reduced dual (-gamma)",
+          "[cli][qfilter]") {
+  const CliRun solved = run_qfilter(paper({"--nk", "6", "--json"}));
+  REQUIRE(solved.exit_code == 0);
+  const double gamma = nlohmann::json::parse(solved.out)["gamma"].get<double>();
+  for (const char* form : {"p", "reduced"}) {
+    const std::filesystem::path file = temp_file(std::string(form) + ".dat-s");
+    const CliRun run =
+        run_qfilter(paper({"--nk", "6", "--export-sdpa", file.string(), "--export-form", form}));
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    std::ifstream in(file);
+    std::string first;
+    std::getline(in, first);
+    const bool reduced = std::string(form) == "reduced";
+    CHECK(first.find(reduced ? "reduced" : "P form") != std::string::npos);
+    // Read back and solve with qshape's engine: the file's optimum is +-gamma.
+    const auto read = qshape::solver::io::read_sdpa_file(file);
+    const qshape::solver::SolveResult r = qshape::solver::solve(read.problem);
+    REQUIRE(r.status == qshape::solver::SolverStatus::optimal);
+    const double sign = reduced ? -1.0 : 1.0;
+    std::printf("qfilter cli --export-form %s: file optimum %.10f, gamma %.10f\n", form,
+                r.objective_primal, gamma);
+    CHECK(sign * r.objective_primal == Approx(gamma).epsilon(1e-7));
+    std::filesystem::remove(file);
+  }
+}
