@@ -4,7 +4,8 @@
 # 1. the main job (scripts/run-main.sh: builds qshape, runs the built-in paper.toml) into
 #    papers/dscc2012-ddob/results/ (summary.json, CSV, gnuplot scripts, PNG + SVG);
 # 2. the extended Fig. 6 sweep (experiments/sweeps/fig6.toml) into results/fig6-sweep/;
-# 3. copies the PNGs into papers/dscc2012-ddob/figures/.
+# 3. the IEEJ benchmark case (experiments/configs/ieej-benchmark.toml) into results/ieej-benchmark/;
+# 4. copies the PNGs into papers/dscc2012-ddob/figures/.
 # Set QSHAPE=/path/to/qshape to use an already-built binary and skip the build.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -22,8 +23,11 @@ rm -rf "$sweep"
 "$QSHAPE" sweep experiments/sweeps/fig6.toml --out "$sweep" --jobs "${JOBS:-1}"
 "$QSHAPE" sweep plot "$sweep" --x f0_hz --y depth_db --by m
 "$QSHAPE" sweep plot "$sweep" --x f0_hz --y peak_db --by m
+ieej="$results/ieej-benchmark"
+"$QSHAPE" run experiments/configs/ieej-benchmark.toml --out "$ieej"
 mkdir -p "$here/figures"
 cp "$results"/*.png "$here/figures/"
+cp "$ieej"/ieej_*.png "$here/figures/"
 cp "$sweep/plot_depth_db_vs_f0_hz_by_m.png" "$here/figures/fig6_sweep_depth.png"
 cp "$sweep/plot_peak_db_vs_f0_hz_by_m.png" "$here/figures/fig6_sweep_peak.png"
-echo "figures in $here/figures, summary in $results/summary.json"
+echo "figures in $here/figures, summaries in $results/summary.json and $ieej/summary.json"

@@ -22,12 +22,6 @@ namespace {
 
 constexpr int kSteps = 8;
 
-std::string hz_key(double hz) {
-  std::ostringstream s;
-  s << hz;
-  return s.str();
-}
-
 double db_of(std::complex<double> h) {
   return 20.0 * std::log10(std::abs(h));
 }
@@ -57,8 +51,22 @@ QFilterSummary disabled_q(const QChannelConfig& c) {
   return s;
 }
 
+// Re-throws the current exception as failing in `stage`, keeping its kind (bad input keeps its
+// message, which names the config key, and its exact type).
+[[noreturn]] void rethrow_in_stage(const std::string& stage) {
+  try {
+    throw;
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const CaseStudyNumericalError& e) {
+    throw CaseStudyNumericalError(stage + ": " + e.what());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(stage + ": " + e.what());
+  }
+}
+
 // Re-throws the current exception with the list of files already written, keeping its kind.
-[[noreturn]] void rethrow_with_outputs(const std::string& stage, const WrittenFiles& written,
+[[noreturn]] void rethrow_with_outputs(const WrittenFiles& written,
                                        const std::filesystem::path& out_dir) {
   std::ostringstream note;
   const std::size_t n = written.figures.size() + written.data_files.size();
@@ -75,47 +83,64 @@ QFilterSummary disabled_q(const QChannelConfig& c) {
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string(e.what()) + note.str());
   } catch (const CaseStudyNumericalError& e) {
-    throw CaseStudyNumericalError(stage + ": " + e.what() + note.str());
+    throw CaseStudyNumericalError(e.what() + note.str());
   } catch (const std::exception& e) {
-    throw std::runtime_error(stage + ": " + e.what() + note.str());
+    throw std::runtime_error(e.what() + note.str());
   }
 }
 
 }  // namespace
 
-CaseStudySummary run_case_study(const CaseStudyConfig& config, const std::filesystem::path& out_dir,
-                                const CaseStudyProgressCallback& progress) {
-  const auto start = std::chrono::steady_clock::now();
+std::string sensitivity_key(double center_hz) {
+  std::ostringstream s;
+  s << center_hz;
+  return s.str();
+}
+
+CaseStudyComputation compute_case_study(const CaseStudyConfig& config,
+                                        const CaseStudyComputeOptions& options,
+                                        const CaseStudyProgressCallback& progress) {
+  config.validate();
+  std::optional<CaseStudyPlants> plants;
+  try {
+    if (progress)
+      progress(CaseStudyProgress{
+          1, kSteps, "building the plants P1, P2, fitting P̂1, P̂2 and the baseline controller"});
+    plants.emplace(build_case_study_plants(config));
+  } catch (...) {
+    rethrow_in_stage("step 1 (plants)");
+  }
+  return compute_case_study(config, *plants, options, progress);
+}
+
+CaseStudyComputation compute_case_study(const CaseStudyConfig& config,
+                                        const CaseStudyPlants& plants,
+                                        const CaseStudyComputeOptions& options,
+                                        const CaseStudyProgressCallback& progress) {
   config.validate();
   auto report = [&progress](int step, const std::string& message) {
     if (progress) progress(CaseStudyProgress{step, kSteps, message});
   };
-  CaseStudySummary summary;
+  CaseStudyComputation out;
+  CaseStudySummary& summary = out.summary;
   summary.config_source = config.locations.count("plant.model") != 0
                               ? config.locations.at("plant.model").source
                               : std::string("built-in");
   summary.sample_rate_hz = config.sample_rate_hz;
   summary.m1 = config.m1;
   summary.m2 = config.m2;
-  WrittenFiles written;
-  std::string stage = "setup";
+  summary.p1_hat_max_relative_error = plants.nominal.p1_replacement.max_relative_error_after;
+  summary.p2_hat_max_relative_error = plants.nominal.p2_fit.max_relative_error;
+  summary.p1_hat_band_hz = filters::plants::PaperNominalOptions{}.p1_band_high_hz;
+  summary.p2_hat_band_hz = filters::plants::PaperNominalOptions{}.p2_band_high_hz;
+  summary.baseline_crossover_hz = plants.margins.crossover_hz;
+  summary.baseline_phase_margin_deg = plants.margins.phase_margin_deg;
+  summary.baseline_gain_margin_db = plants.margins.gain_margin_db;
+  std::string stage = "step 2 (Q design)";
   try {
-    // Everything is computed before the first file is written, so a bad specification or an
-    // unstable design leaves the output directory untouched.
-    stage = "step 1 (plants)";
-    report(1, "building the plants P1, P2, fitting P̂1, P̂2 and the baseline controller");
-    const CaseStudyPlants plants = build_case_study_plants(config);
-    summary.p1_hat_max_relative_error = plants.nominal.p1_replacement.max_relative_error_after;
-    summary.p2_hat_max_relative_error = plants.nominal.p2_fit.max_relative_error;
-    summary.p1_hat_band_hz = filters::plants::PaperNominalOptions{}.p1_band_high_hz;
-    summary.p2_hat_band_hz = filters::plants::PaperNominalOptions{}.p2_band_high_hz;
-    summary.baseline_crossover_hz = plants.margins.crossover_hz;
-    summary.baseline_phase_margin_deg = plants.margins.phase_margin_deg;
-    summary.baseline_gain_margin_db = plants.margins.gain_margin_db;
-
-    stage = "step 2 (Q design)";
     report(2, "designing the optimal band-pass Q1 (VCM) and Q2 (MA)");
-    std::optional<filters::QFilterDesign> q1, q2;
+    std::optional<filters::QFilterDesign>& q1 = out.q1;
+    std::optional<filters::QFilterDesign>& q2 = out.q2;
     // With both DDOBs each Q is also bounded at the other centre (constraints.other_center_db).
     const bool both = config.q1.enabled && config.q2.enabled;
     std::vector<MagnitudeLimit> at_q2, at_q1;
@@ -136,7 +161,8 @@ CaseStudySummary run_case_study(const CaseStudyConfig& config, const std::filesy
 
     stage = "step 3 (stability, mu, sensitivity)";
     report(3, "checking Theorem 1 and the mu of (12); sensitivity with and without DDOBs");
-    const LoopAnalysis loop = analyze_case_study_loop(config, plants, ddob);
+    out.loop = analyze_case_study_loop(config, plants, ddob, options.unstable_loop);
+    const LoopAnalysis& loop = out.loop;
     summary.stability_verdict = loop.stability.verdict;
     summary.stable = maps_from_disturbance_stable(loop.stability);
     summary.stability_messages = loop.stability.messages;
@@ -145,6 +171,10 @@ CaseStudySummary run_case_study(const CaseStudyConfig& config, const std::filesy
     summary.mu_peak_hz = loop.mu_peak_hz;
     summary.w1_peak = loop.w1.maxCoeff();
     summary.w2_peak = loop.w2.maxCoeff();
+    if (!summary.stable) {  // only with UnstableLoopHandling::report
+      out.completion = CaseStudyCompletion::stopped_unstable;
+      return out;
+    }
     {
       std::vector<double> centres;
       if (config.q1.enabled) centres.push_back(config.q1.center_hz);
@@ -155,7 +185,7 @@ CaseStudySummary run_case_study(const CaseStudyConfig& config, const std::filesy
       const Eigen::VectorXcd sb = sensitivity_at(plants, baseline, f);
       const Eigen::VectorXcd sd = sensitivity_at(plants, ddob, f);
       for (Eigen::Index k = 0; k < f.size(); ++k)
-        summary.sensitivity_db[hz_key(f[k])] = SensitivityAt{db_of(sb[k]), db_of(sd[k])};
+        summary.sensitivity_db[sensitivity_key(f[k])] = SensitivityAt{db_of(sb[k]), db_of(sd[k])};
       const Eigen::VectorXd sb_db = filters::magnitude_db(loop.s_baseline);
       const Eigen::VectorXd sd_db = filters::magnitude_db(loop.s_ddob);
       Eigen::Index peak = 0;
@@ -164,32 +194,35 @@ CaseStudySummary run_case_study(const CaseStudyConfig& config, const std::filesy
       summary.sensitivity_peak_hz_ddob = loop.f_hz[peak];
     }
 
-    stage = "step 4 (Fig. 6 Q sweep)";
-    report(4, "designing the six Q filters of Fig. 6");
-    CaseStudyCurves curves;
-    curves.loop = &loop;
-    for (double c : config.fig6_vcm_centers_hz) {
-      const filters::QFilterDesign d = design_bandpass_q(
-          config, {"figure6.vcm_centers_hz", c, config.q1.bandwidth_hz, config.m1, config.q1.n_k});
-      const filters::Ddob one = make_case_study_ddob(plants, config.m1, config.m2, &d.q, nullptr);
-      curves.figure6.push_back({"VCM", c, sensitivity_at(plants, one, loop.f_hz)});
-    }
-    for (double c : config.fig6_ma_centers_hz) {
-      const filters::QFilterDesign d = design_bandpass_q(
-          config, {"figure6.ma_centers_hz", c, config.q2.bandwidth_hz, config.m2, config.q2.n_k});
-      const filters::Ddob one = make_case_study_ddob(plants, config.m1, config.m2, nullptr, &d.q);
-      curves.figure6.push_back({"MA", c, sensitivity_at(plants, one, loop.f_hz)});
+    if (options.figure6 == Figure6Designs::design) {
+      stage = "step 4 (Fig. 6 Q sweep)";
+      report(4, "designing the six Q filters of Fig. 6");
+      for (double c : config.fig6_vcm_centers_hz) {
+        const filters::QFilterDesign d = design_bandpass_q(
+            config,
+            {"figure6.vcm_centers_hz", c, config.q1.bandwidth_hz, config.m1, config.q1.n_k});
+        const filters::Ddob one = make_case_study_ddob(plants, config.m1, config.m2, &d.q, nullptr);
+        out.figure6.push_back({"VCM", c, sensitivity_at(plants, one, loop.f_hz)});
+      }
+      for (double c : config.fig6_ma_centers_hz) {
+        const filters::QFilterDesign d = design_bandpass_q(
+            config, {"figure6.ma_centers_hz", c, config.q2.bandwidth_hz, config.m2, config.q2.n_k});
+        const filters::Ddob one = make_case_study_ddob(plants, config.m1, config.m2, nullptr, &d.q);
+        out.figure6.push_back({"MA", c, sensitivity_at(plants, one, loop.f_hz)});
+      }
     }
 
     stage = "step 5 (baseline simulation)";
     report(5, "simulating the baseline loop (" + std::to_string(config.samples) + " samples)");
     const filters::DisturbanceRealisation disturbance = make_case_study_disturbance(config);
-    const PesSimulation baseline_sim =
+    out.baseline_simulation =
         simulate_pes(config, plants, make_baseline_ddob(plants, config.m1, config.m2), disturbance);
 
     stage = "step 6 (DDOB simulation)";
     report(6, "simulating the loop with DDOBs");
-    const PesSimulation ddob_sim = simulate_pes(config, plants, ddob, disturbance);
+    out.ddob_simulation = simulate_pes(config, plants, ddob, disturbance);
+    const PesSimulation& baseline_sim = out.baseline_simulation;
+    const PesSimulation& ddob_sim = out.ddob_simulation;
     summary.pes_3sigma_baseline = baseline_sim.three_sigma;
     summary.pes_3sigma_ddob = ddob_sim.three_sigma;
     summary.pes_reduction_ratio = baseline_sim.three_sigma / ddob_sim.three_sigma;
@@ -197,27 +230,52 @@ CaseStudySummary run_case_study(const CaseStudyConfig& config, const std::filesy
     summary.spectrum_check_outside_baseline = baseline_sim.check.outside_fraction;
     summary.spectrum_check_outside_ddob = ddob_sim.check.outside_fraction;
     summary.welch_degrees_of_freedom = ddob_sim.spectrum.degrees_of_freedom;
-    curves.baseline = &baseline_sim;
-    curves.ddob = &ddob_sim;
-
-    stage = "step 7 (figures)";
-    report(7, config.figures ? "writing CSV files and figures (gnuplot)" : "writing CSV files");
-    std::filesystem::create_directories(out_dir);
-    // A summary.json from an earlier run must not outlive a failed one.
-    std::filesystem::remove(out_dir / "summary.json");
-    write_case_study_outputs(config, curves, out_dir, written);
-    summary.figures = written.figures;
-    summary.data_files = written.data_files;
-
-    stage = "step 8 (summary)";
-    report(8, "writing summary.json");
-    summary.elapsed_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_file_atomically(out_dir / "summary.json", summary_json(summary, config));
   } catch (...) {
-    rethrow_with_outputs(stage, written, out_dir);
+    rethrow_in_stage(stage);
   }
-  return summary;
+  return out;
+}
+
+CaseStudySummary run_case_study(const CaseStudyConfig& config, const std::filesystem::path& out_dir,
+                                const CaseStudyProgressCallback& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  config.validate();
+  auto report = [&progress](int step, const std::string& message) {
+    if (progress) progress(CaseStudyProgress{step, kSteps, message});
+  };
+  WrittenFiles written;
+  try {
+    // Everything is computed before the first file is written, so a bad specification or an
+    // unstable design leaves the output directory untouched.
+    CaseStudyComputation computed = compute_case_study(config, {}, progress);
+    CaseStudySummary& summary = computed.summary;
+    CaseStudyCurves curves;
+    curves.loop = &computed.loop;
+    curves.figure6 = std::move(computed.figure6);
+    curves.baseline = &computed.baseline_simulation;
+    curves.ddob = &computed.ddob_simulation;
+    std::string stage = "step 7 (figures)";
+    try {
+      report(7, config.figures ? "writing CSV files and figures (gnuplot)" : "writing CSV files");
+      std::filesystem::create_directories(out_dir);
+      // A summary.json from an earlier run must not outlive a failed one.
+      std::filesystem::remove(out_dir / "summary.json");
+      write_case_study_outputs(config, curves, out_dir, written);
+      summary.figures = written.figures;
+      summary.data_files = written.data_files;
+
+      stage = "step 8 (summary)";
+      report(8, "writing summary.json");
+      summary.elapsed_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      write_file_atomically(out_dir / "summary.json", summary_json(summary, config));
+    } catch (...) {
+      rethrow_in_stage(stage);
+    }
+    return summary;
+  } catch (...) {
+    rethrow_with_outputs(written, out_dir);
+  }
 }
 
 }  // namespace qshape::experiments

@@ -10,11 +10,17 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "case_study/figures_step.hpp"
+#include "case_study/loop_analysis_step.hpp"
+#include "case_study/plants_step.hpp"
+#include "case_study/simulation_step.hpp"
 #include "config/case_study_config.hpp"
 #include "qshape/filters/dob/nominal_stability.hpp"
+#include "qshape/filters/qdesign/qfilter_design.hpp"
 
 namespace qshape::experiments {
 
@@ -90,10 +96,54 @@ struct CaseStudySummary {
   double elapsed_s = 0.0;
 };
 
-// Runs the pipeline into out_dir (created if needed). Bad input (config error, infeasible Q
-// specification, unstable design) throws std::invalid_argument naming the config key and what to
-// change; other failures throw std::runtime_error. On failure nothing half-written is left under a
-// final name, and the message lists what was written and what was not.
+// The key of CaseStudySummary::sensitivity_db for a Q centre (the centre in Hz as printed).
+std::string sensitivity_key(double center_hz);
+
+// What compute_case_study computes beyond the main loop (steps 1-3, 5-6).
+enum class Figure6Designs {
+  design,  // step 4: the six extra Q designs and their sensitivities (`qshape run`)
+  skip,    // a sweep point, which draws no figure
+};
+
+struct CaseStudyComputeOptions {
+  Figure6Designs figure6 = Figure6Designs::design;
+  // `report`: an unstable loop with DDOBs is a result (completion stopped_unstable), not an error.
+  UnstableLoopHandling unstable_loop = UnstableLoopHandling::reject;
+};
+
+enum class CaseStudyCompletion {
+  simulated,         // every step ran
+  stopped_unstable,  // the loop with DDOBs is unstable: nothing after the stability test ran
+};
+
+// Everything the case study computes before it writes a file.
+struct CaseStudyComputation {
+  CaseStudyCompletion completion = CaseStudyCompletion::simulated;
+  // All of it but the output files and elapsed_s; after stopped_unstable, the fields of steps 1-2,
+  // the stability fields and mu only.
+  CaseStudySummary summary;
+  std::optional<filters::QFilterDesign> q1, q2;  // nullopt for a disabled channel
+  LoopAnalysis loop;
+  std::vector<Figure6Curve> figure6;                   // empty with Figure6Designs::skip
+  PesSimulation baseline_simulation, ddob_simulation;  // empty after stopped_unstable
+};
+
+// Steps 1-6 without writing anything. Throws as run_case_study does (without the note on files).
+CaseStudyComputation compute_case_study(const CaseStudyConfig& config,
+                                        const CaseStudyComputeOptions& options = {},
+                                        const CaseStudyProgressCallback& progress = {});
+// Steps 2-6 on plants built by build_case_study_plants(config) (or by an equal config: a sweep
+// builds them once and shares them read-only between points).
+CaseStudyComputation compute_case_study(const CaseStudyConfig& config,
+                                        const CaseStudyPlants& plants,
+                                        const CaseStudyComputeOptions& options = {},
+                                        const CaseStudyProgressCallback& progress = {});
+
+// Runs the pipeline (compute_case_study, then the files) into out_dir, created if needed. Bad
+// input (config error, infeasible Q specification, unstable design) throws std::invalid_argument
+// naming the config key and what to change; other failures throw std::runtime_error. On failure
+// nothing half-written is left under a final name, and the message lists what was written and
+// what was not.
 CaseStudySummary run_case_study(const CaseStudyConfig& config, const std::filesystem::path& out_dir,
                                 const CaseStudyProgressCallback& progress = {});
 

@@ -62,7 +62,7 @@ Eigen::VectorXcd sensitivity_at(const CaseStudyPlants& plants, const filters::Dd
 }
 
 LoopAnalysis analyze_case_study_loop(const CaseStudyConfig& config, const CaseStudyPlants& plants,
-                                     const filters::Ddob& ddob) {
+                                     const filters::Ddob& ddob, UnstableLoopHandling unstable) {
   LoopAnalysis a;
   const double ts = plants.sample_time;
   a.f_hz = filters::log_grid(config.frequency_min_hz, 0.5 * config.sample_rate_hz,
@@ -97,7 +97,7 @@ LoopAnalysis analyze_case_study_loop(const CaseStudyConfig& config, const CaseSt
   a.mu_peak_hz = a.f_hz[peak];
 
   a.stability = filters::analyze_nominal_stability(plants.plant, plants.controller, ddob);
-  if (!maps_from_disturbance_stable(a.stability)) {
+  if (unstable == UnstableLoopHandling::reject && !maps_from_disturbance_stable(a.stability)) {
     std::ostringstream msg;
     msg << "the loop with the designed DDOB(s) is unstable (closed-loop spectral radius "
         << a.stability.spectral_radius << ")";

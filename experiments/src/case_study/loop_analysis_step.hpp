@@ -38,10 +38,17 @@ struct LoopAnalysis {
   filters::NominalStabilityReport stability;
 };
 
-// `ddob` holds the designed Q filters. Throws std::invalid_argument naming the q1/q2 keys when
-// the loop with DDOBs is unstable (Theorem 1 / the implemented poles).
+// What analyze_case_study_loop does when the loop with DDOBs is unstable.
+enum class UnstableLoopHandling {
+  reject,  // throw std::invalid_argument naming the q1/q2 keys (`qshape run`)
+  report,  // return the analysis; the caller reads maps_from_disturbance_stable(stability)
+};
+
+// `ddob` holds the designed Q filters. With `reject`, throws std::invalid_argument naming the
+// q1/q2 keys when the loop with DDOBs is unstable (Theorem 1 / the implemented poles).
 LoopAnalysis analyze_case_study_loop(const CaseStudyConfig& config, const CaseStudyPlants& plants,
-                                     const filters::Ddob& ddob);
+                                     const filters::Ddob& ddob,
+                                     UnstableLoopHandling unstable = UnstableLoopHandling::reject);
 
 // True when the maps from d and n are stable: verdict stable or hidden_modes_unstable, or
 // `unstable` only through marginal (|z| = 1) poles of copies of P̂ inside the observers.

@@ -42,7 +42,7 @@ filters::QFilterDesign design_bandpass_q(const CaseStudyConfig& config,
       msg << "No n_k up to 512 meets the bounds";
     }
     msg << ", or relax constraints.dc_db / constraints.nyquist_db / constraints.extra.";
-    throw std::invalid_argument(msg.str());
+    throw CaseStudyInfeasibleError(msg.str());
   }
   throw CaseStudyNumericalError("the optimal Q design " + what.str() + " stopped with status " +
                                 std::string(filters::to_string(design.status)) + ": " +

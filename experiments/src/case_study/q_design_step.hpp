@@ -21,9 +21,9 @@ struct BandpassQRequest {
 filters::QFilterSpec bandpass_q_spec(const CaseStudyConfig& config,
                                      const BandpassQRequest& request);
 
-// Solves the optimal design. An infeasible specification throws std::invalid_argument naming
-// `<key>.n_k` (with its file line) and the smallest feasible n_k; a solver failure throws
-// CaseStudyNumericalError.
+// Solves the optimal design. An infeasible specification throws CaseStudyInfeasibleError (a
+// std::invalid_argument) naming `<key>.n_k` (with its file line) and the smallest feasible n_k; a
+// solver failure throws CaseStudyNumericalError.
 filters::QFilterDesign design_bandpass_q(const CaseStudyConfig& config,
                                          const BandpassQRequest& request);
 

@@ -26,7 +26,7 @@ class ConfigReader {
   void read(const toml::table& root) {
     check_keys(root, "",
                {"plant", "q1", "q2", "constraints", "weights", "disturbance", "simulation",
-                "figure6", "output"});
+                "figure6", "output", "ieej"});
     if (const toml::table* t = table(root, "plant")) read_plant(*t);
     if (const toml::table* t = table(root, "q1")) read_channel(*t, "q1", config_.q1);
     if (const toml::table* t = table(root, "q2")) read_channel(*t, "q2", config_.q2);
@@ -36,6 +36,11 @@ class ConfigReader {
     if (const toml::table* t = table(root, "simulation")) read_simulation(*t);
     if (const toml::table* t = table(root, "figure6")) read_figure6(*t);
     if (const toml::table* t = table(root, "output")) read_output(*t);
+    // [ieej] is optional even in the built-in file (its defaults are in IeejConfig).
+    if (const toml::node* n = root.get("ieej")) {
+      if (!n->is_table()) fail(line_of(*n), "ieej", "expected a table");
+      read_ieej(*n->as_table());
+    }
   }
 
  private:
@@ -183,9 +188,16 @@ class ConfigReader {
   void read_plant(const toml::table& t) {
     check_keys(t, "plant", {"model", "sample_rate_hz", "m1", "m2"});
     if (const toml::node* n = node(t, "plant", "model")) {
-      if (!n->is_string() || n->as_string()->get() != "paper")
-        fail(line_of(*n), "plant.model", "expected \"paper\" (the reconstructed DSCC 2012 plant)");
-      config_.plant = PlantModel::paper;
+      const std::string model = n->is_string() ? n->as_string()->get() : std::string();
+      if (model == "paper") {
+        config_.plant = PlantModel::paper;
+      } else if (model == "ieej_benchmark") {
+        config_.plant = PlantModel::ieej_benchmark;
+      } else {
+        fail(line_of(*n), "plant.model",
+             "expected \"paper\" (the reconstructed DSCC 2012 plant) or \"ieej_benchmark\" (the "
+             "IEEJ dual-stage benchmark)");
+      }
       record("plant.model", *n);
     }
     number(t, "plant", "sample_rate_hz", positive, "a positive number (Hz)",
@@ -197,7 +209,16 @@ class ConfigReader {
   void read_channel(const toml::table& t, const std::string& name, QChannelConfig& q) {
     check_keys(t, name, {"enabled", "center_hz", "bandwidth_hz", "n_k"});
     boolean(t, name, "enabled", q.enabled);
-    number(t, name, "center_hz", positive, "a positive number (Hz)", q.center_hz);
+    const toml::node* centre = t.get("center_hz");
+    if (centre != nullptr && centre->is_string()) {
+      if (centre->as_string()->get() != "auto")
+        fail(line_of(*centre), name + ".center_hz", "expected a positive number (Hz) or \"auto\"");
+      q.auto_center = true;
+      record(name + ".center_hz", *centre);
+    } else {
+      number(t, name, "center_hz", positive, "a positive number (Hz)", q.center_hz);
+      if (centre != nullptr) q.auto_center = false;
+    }
     number(t, name, "bandwidth_hz", positive, "a positive number (Hz)", q.bandwidth_hz);
     integer(t, name, "n_k", 0, 512, q.n_k);
   }
@@ -207,12 +228,18 @@ class ConfigReader {
     number(t, "constraints", "other_center_db", any, "a number (dB)", config_.other_center_db);
     number(t, "constraints", "dc_db", any, "a number (dB)", config_.dc_db);
     number(t, "constraints", "nyquist_db", any, "a number (dB)", config_.nyquist_db);
-    const toml::array* a = array(t, "constraints", "extra", "an array of { hz = ..., db = ... }");
+    magnitude_limits(t, "constraints", "extra", config_.extra_limits);
+  }
+
+  // An array of { hz = ..., db = ... } (both fields required in every entry).
+  void magnitude_limits(const toml::table& t, const std::string& prefix, std::string_view key,
+                        std::vector<MagnitudeLimit>& out) {
+    const toml::array* a = array(t, prefix, key, "an array of { hz = ..., db = ... }");
     if (a == nullptr) return;
     std::vector<MagnitudeLimit> limits;
     for (std::size_t i = 0; i < a->size(); ++i) {
       const toml::node& e = *a->get(i);
-      const std::string item = "constraints.extra[" + std::to_string(i) + "]";
+      const std::string item = join(prefix, key) + "[" + std::to_string(i) + "]";
       if (!e.is_table()) fail(line_of(e), item, "expected a table { hz = ..., db = ... }");
       const toml::table& et = *e.as_table();
       check_keys(et, item, {"hz", "db"});
@@ -224,7 +251,7 @@ class ConfigReader {
       require_all_ = saved;
       limits.push_back(lim);
     }
-    config_.extra_limits = std::move(limits);
+    out = std::move(limits);
   }
 
   void read_weights(const toml::table& t) {
@@ -316,6 +343,54 @@ class ConfigReader {
     integer(t, "output", "time_trace_samples", 2, 100'000'000, config_.time_trace_samples);
   }
 
+  // A [low, high] pair of frequencies.
+  void frequency_range(const toml::table& t, std::string_view key, double& low, double& high) {
+    std::vector<double> range;
+    number_list(t, "ieej", key, non_negative, "frequencies >= 0 (Hz)", range);
+    if (t.get(key) == nullptr) return;
+    const int line = line_of(*t.get(key));
+    if (range.size() != 2 || !(range[0] < range[1]))
+      fail(line, "ieej." + std::string(key), "expected [low, high] with low < high (Hz)");
+    low = range[0];
+    high = range[1];
+  }
+
+  void read_ieej(const toml::table& t) {
+    check_keys(t, "ieej",
+               {"data_file", "nominal_case", "cases", "vcm_search_hz", "pzt_search_hz",
+                "vcm_fit_band_hz", "pzt_fit_band_hz", "substeps", "seed_offset", "track_pitch_nm"});
+    const bool saved = require_all_;
+    require_all_ = false;  // every key has a default
+    IeejConfig& c = config_.ieej;
+    auto text = [&](std::string_view key, std::string& out) {
+      const toml::node* n = t.get(key);
+      if (n == nullptr) return;
+      if (!n->is_string()) fail(line_of(*n), "ieej." + std::string(key), "expected a string");
+      out = n->as_string()->get();
+      record("ieej." + std::string(key), *n);
+    };
+    text("data_file", c.data_file);
+    text("nominal_case", c.nominal_case);
+    if (const toml::array* a = array(t, "ieej", "cases", "an array of case names")) {
+      std::vector<std::string> names;
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        const toml::node& e = *a->get(i);
+        if (!e.is_string())
+          fail(line_of(e), "ieej.cases[" + std::to_string(i) + "]", "expected a case name");
+        names.push_back(e.as_string()->get());
+      }
+      c.cases = std::move(names);
+    }
+    frequency_range(t, "vcm_search_hz", c.vcm_search_low_hz, c.vcm_search_high_hz);
+    frequency_range(t, "pzt_search_hz", c.pzt_search_low_hz, c.pzt_search_high_hz);
+    number(t, "ieej", "vcm_fit_band_hz", positive, "a positive number (Hz)", c.vcm_fit_band_hz);
+    number(t, "ieej", "pzt_fit_band_hz", positive, "a positive number (Hz)", c.pzt_fit_band_hz);
+    integer(t, "ieej", "substeps", 1, 1000, c.substeps);
+    read_integer(t, "ieej", "seed_offset", 0, 1'000'000'000, c.seed_offset);
+    number(t, "ieej", "track_pitch_nm", positive, "a positive number (nm)", c.track_pitch_nm);
+    require_all_ = saved;
+  }
+
   std::string source_;
   bool require_all_;
   CaseStudyConfig& config_;
@@ -353,7 +428,7 @@ void CaseStudyConfig::validate() const {
       "expected a frequency below Nyquist (" + std::to_string(nyquist) + " Hz)";
   auto check_channel = [&](const QChannelConfig& q, const std::string& name, int m,
                            const std::string& m_key) {
-    if (q.center_hz >= nyquist) fail(name + ".center_hz", below);
+    if (!q.auto_center && q.center_hz >= nyquist) fail(name + ".center_hz", below);
     // The notch pole radius alpha = 1 - pi bw / fs must lie in [0, 1).
     if (q.bandwidth_hz > sample_rate_hz / std::numbers::pi)
       fail(name + ".bandwidth_hz", "expected at most fs/pi (alpha = 1 - pi bw/fs >= 0)");
@@ -363,6 +438,7 @@ void CaseStudyConfig::validate() const {
   };
   check_channel(q1, "q1", m1, "plant.m1");
   check_channel(q2, "q2", m2, "plant.m2");
+  validate_model_keys();
   for (std::size_t i = 0; i < extra_limits.size(); ++i)
     if (extra_limits[i].hz > nyquist)
       fail("constraints.extra[" + std::to_string(i) + "].hz", below);
@@ -388,6 +464,44 @@ void CaseStudyConfig::validate() const {
          "expected at most simulation.samples = " + std::to_string(samples));
   if (figures && formats.empty())
     fail("output.formats", "expected at least one format when figures = true");
+}
+
+void CaseStudyConfig::validate_model_keys() const {
+  auto fail = [this](std::string_view key, const std::string& what) {
+    throw std::invalid_argument(locate(key) + ": " + what);
+  };
+  // Keys a user file set (the built-in defaults of the other model do not count).
+  auto user_keys_with_prefix = [this](std::string_view prefix) {
+    std::vector<std::string> keys;
+    for (const auto& [key, where] : locations)
+      if (key.rfind(prefix, 0) == 0 && where.source != kBuiltinName) keys.push_back(key);
+    return keys;
+  };
+  if (plant == PlantModel::paper) {
+    for (const QChannelConfig* q : {&q1, &q2})
+      if (q->auto_center)
+        fail(q == &q1 ? "q1.center_hz" : "q2.center_hz",
+             "\"auto\" needs plant.model = \"ieej_benchmark\" (set a centre in Hz)");
+    for (const std::string& key : user_keys_with_prefix("ieej."))
+      fail(key, "only used with plant.model = \"ieej_benchmark\"");
+    return;
+  }
+  // The IEEJ benchmark brings its own disturbances and has no Fig. 6.
+  for (const char* prefix : {"disturbance.", "figure6."})
+    for (const std::string& key : user_keys_with_prefix(prefix))
+      fail(key,
+           "not used with plant.model = \"ieej_benchmark\" (the benchmark defines its own "
+           "disturbances; see [ieej])");
+  const double nyquist = 0.5 * sample_rate_hz;
+  if (!(ieej.vcm_search_high_hz < nyquist))
+    fail("ieej.vcm_search_hz", "expected frequencies below Nyquist");
+  if (!(ieej.pzt_search_high_hz < nyquist))
+    fail("ieej.pzt_search_hz", "expected frequencies below Nyquist");
+  if (!(ieej.vcm_fit_band_hz < nyquist))
+    fail("ieej.vcm_fit_band_hz", "expected a frequency below Nyquist");
+  if (!(ieej.pzt_fit_band_hz < nyquist))
+    fail("ieej.pzt_fit_band_hz", "expected a frequency below Nyquist");
+  if (ieej.nominal_case.empty()) fail("ieej.nominal_case", "expected a case name");
 }
 
 std::string_view builtin_paper_toml() {

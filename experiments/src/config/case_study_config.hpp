@@ -17,12 +17,14 @@
 namespace qshape::experiments {
 
 enum class PlantModel {
-  paper,  // the reconstructed dual-stage plant of DSCC 2012 Sec. 5 (plants issue)
+  paper,           // the reconstructed dual-stage plant of DSCC 2012 Sec. 5 (plants issue)
+  ieej_benchmark,  // the public IEEJ dual-stage benchmark, 9 cases ([ieej] table)
 };
 
 struct QChannelConfig {
   bool enabled = true;
   double center_hz = 0.0;     // band-pass centre f0
+  bool auto_center = false;   // center_hz = "auto": chosen at the baseline PES peak (ieej only)
   double bandwidth_hz = 0.0;  // passband; notch alpha = 1 - pi bw / fs
   int n_k = 0;                // order of the FIR factor K (n_k + 1 taps)
 };
@@ -33,6 +35,27 @@ struct MagnitudeLimit {
 };
 
 enum class FigureFormat { png, svg };
+
+// [ieej]: the IEEJ benchmark case (plant.model = "ieej_benchmark"). The table is optional: a key
+// not set keeps the default below (experiments/configs/ieej-benchmark.toml sets them all).
+struct IeejConfig {
+  std::string data_file;            // benchmark JSON; "" = the installed ieej_hdd_benchmark.json
+  std::string nominal_case = "RT";  // the case the DDOBs are designed on
+  std::vector<std::string> cases;   // cases run; empty = all nine in the benchmark's order
+  // Band rule: q_i.center_hz = "auto" puts the centre at the highest bin of the baseline PES
+  // spectrum (Welch, nominal case) within the channel's search range [low, high] Hz.
+  double vcm_search_low_hz = 100.0;
+  double vcm_search_high_hz = 3000.0;
+  double pzt_search_low_hz = 3000.0;
+  double pzt_search_high_hz = 8000.0;
+  // Nominal-model fits (as tests/plants/ieej_benchmark_test.cpp): VCM z^-1 N/D 2/4 with the two
+  // rigid-body poles fixed, PZT z^-1 N/D 8/8, each over [10 Hz, band].
+  double vcm_fit_band_hz = 3000.0;
+  double pzt_fit_band_hz = 8000.0;
+  int substeps = 10;               // plant steps per multirate-filter sample (benchmark: Ts/20)
+  std::int64_t seed_offset = 0;    // added to every benchmark noise seed (0: its own records)
+  double track_pitch_nm = 52.697;  // 482 kTPI, for the benchmark's "% of track" metric
+};
 
 // Where each key was set: the file (user file or the built-in paper.toml) and its line.
 struct KeyLocation {
@@ -73,6 +96,8 @@ struct CaseStudyConfig {
   int frequency_points = 0;
   double frequency_min_hz = 0.0;
   int time_trace_samples = 0;
+  // [ieej]
+  IeejConfig ieej;
 
   // Key -> where it was set ("q1.n_k" -> {"paper.toml", 17}).
   std::map<std::string, KeyLocation> locations;
@@ -84,6 +109,10 @@ struct CaseStudyConfig {
   // Cross-field checks (frequencies below Nyquist, Welch segment no longer than the record, ...),
   // run by the loaders; throws std::invalid_argument with locate(key).
   void validate() const;
+
+ private:
+  // The keys that belong to one plant model only (part of validate()).
+  void validate_model_keys() const;
 };
 
 // The built-in default: experiments/configs/paper.toml as compiled in (every key required).

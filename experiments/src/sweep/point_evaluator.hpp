@@ -27,6 +27,10 @@ class PointEvaluator {
   // Bad parameter combinations come back as status "invalid" with the message.
   virtual PointOutcome evaluate(const nlohmann::json& parameters,
                                 const std::vector<std::string>& metrics) const = 0;
+  // A hash of what the points read besides their parameters (the "run" base: its config files),
+  // folded into the sweep's content hash so --resume and merge refuse a sweep whose inputs
+  // changed. Empty when the parameters are everything.
+  virtual std::string fingerprint() const { return {}; }
 };
 
 // The descriptor of a base experiment by name ("qfilter", "run"); std::invalid_argument when

@@ -69,8 +69,10 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const PointEvaluator& evaluator
                           const std::filesystem::path& out, const SweepRunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<SweepPoint> all_points = expand_points(spec);
-  const SweepManifest manifest =
+  SweepManifest manifest =
       make_manifest(spec, static_cast<long long>(all_points.size()), options.shard);
+  if (const std::string inputs = evaluator.fingerprint(); !inputs.empty())
+    manifest.content_hash = fnv1a_hex(manifest.content_hash + "|" + inputs);
   prepare_directory(out, manifest, options.resume);
 
   std::vector<SweepPoint> shard_points;

@@ -138,7 +138,7 @@ SweepSpec parse_sweep_spec(std::string_view text, std::string_view source_name,
   const auto* base_node = root.get("base");
   if (base_node == nullptr || !base_node->is_string())
     fail(source, base_node ? base_node->source() : root.source(), "base",
-         "required: the base experiment, \"qfilter\"");
+         "required: the base experiment, \"qfilter\" or \"run\"");
   spec.base = *base_node->value<std::string>();
   ExperimentDescriptor descriptor;
   try {
@@ -171,6 +171,7 @@ SweepSpec parse_sweep_spec(std::string_view text, std::string_view source_name,
              "wrong type (expected " + std::string(descriptor.default_parameters[key].type_name()) +
                  ")");
       spec.parameters[key] = std::move(value);
+      spec.parameter_lines[key] = static_cast<int>(v.source().begin.line);
     }
   }
   if (const auto* a = root.get("axes")) {

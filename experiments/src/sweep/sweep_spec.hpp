@@ -2,7 +2,7 @@
 // A parameter sweep, read from a small TOML file (`qshape sweep SWEEP.toml`):
 //
 //     name = "fig6"
-//     base = "qfilter"            # the experiment each point runs (only "qfilter" so far)
+//     base = "qfilter"            # the experiment each point runs: "qfilter" or "run"
 //     combine = "product"         # "product" (Cartesian, last axis fastest) or "zip"
 //     metrics = ["gamma", "depth_db"]
 //     [parameters]                # fixed parameters of the base experiment
@@ -14,6 +14,7 @@
 //
 // Errors throw std::invalid_argument as "FILE:LINE: key 'axes.f0_hz': what to change".
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +45,7 @@ struct SweepSpec {
   std::string base;
   AxisCombination combine = AxisCombination::product;
   nlohmann::json parameters = nlohmann::json::object();  // defaults overlaid by [parameters]
+  std::map<std::string, int> parameter_lines;            // [parameters] key -> its line
   std::vector<SweepAxis> axes;
   std::vector<std::string> metrics;
   std::string source;               // file name used in messages

@@ -1,0 +1,148 @@
+#include "sweep/run_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+namespace qshape::experiments {
+namespace {
+
+using Json = nlohmann::json;
+
+Json number(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+double db(double magnitude) {
+  return 20.0 * std::log10(magnitude);
+}
+
+// The Q-design metrics of channel `prefix` ("q1"); `other_hz` > 0 when the other DDOB is enabled.
+void q_metrics(const std::string& prefix, const std::optional<filters::QFilterDesign>& design,
+               const QFilterSummary& summary, double other_hz, double sample_time, Json& out) {
+  for (const char* name :
+       {"_status", "_gamma", "_hinf_sensitivity_factor", "_db_dc", "_db_nyquist",
+        "_db_other_center", "_constraint_margin_db", "_iterations", "_solve_time_s"})
+    out[prefix + name] = nullptr;
+  out[prefix + "_status"] = summary.status;  // "disabled" without a design
+  if (!design) return;
+  out[prefix + "_gamma"] = number(design->gamma);
+  out[prefix + "_hinf_sensitivity_factor"] = number(design->verification.hinf_sensitivity_factor);
+  out[prefix + "_db_dc"] = number(summary.db_dc);
+  out[prefix + "_db_nyquist"] = number(summary.db_nyquist);
+  if (other_hz > 0.0)
+    out[prefix + "_db_other_center"] =
+        number(db(std::abs(design->q.evaluate(2.0 * std::numbers::pi * other_hz * sample_time))));
+  double margin = -INFINITY;
+  for (const auto& c : design->verification.constraints)
+    margin = std::max(margin, c.achieved_db - c.limit_db);
+  out[prefix + "_constraint_margin_db"] = number(margin);
+  out[prefix + "_iterations"] = design->iterations;
+  out[prefix + "_solve_time_s"] = design->solve_time_s;
+}
+
+// The sensitivity metrics at one Q centre.
+void centre_metrics(const std::string& prefix, const QChannelConfig& channel,
+                    const CaseStudySummary& summary, Json& out) {
+  out[prefix + "_depth_db"] = out[prefix + "_s_ddob_db"] = out[prefix + "_s_baseline_db"] = nullptr;
+  if (!channel.enabled) return;
+  const auto it = summary.sensitivity_db.find(sensitivity_key(channel.center_hz));
+  if (it == summary.sensitivity_db.end()) return;
+  out[prefix + "_depth_db"] = number(it->second.ddob_db - it->second.baseline_db);
+  out[prefix + "_s_ddob_db"] = number(it->second.ddob_db);
+  out[prefix + "_s_baseline_db"] = number(it->second.baseline_db);
+}
+
+}  // namespace
+
+const std::vector<std::string>& run_metric_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"stable",
+                                  "stability_verdict",
+                                  "spectral_radius",
+                                  "mu_peak",
+                                  "mu_peak_hz",
+                                  "pes_3sigma_baseline",
+                                  "pes_3sigma_ddob",
+                                  "pes_reduction_ratio",
+                                  "spectrum_outside_ddob",
+                                  "peak_db",
+                                  "peak_hz",
+                                  "s_peak_db_ddob",
+                                  "s_peak_hz_ddob",
+                                  "s_peak_db_baseline"};
+    for (const char* q : {"q1", "q2"}) {
+      for (const char* m : {"_depth_db", "_s_ddob_db", "_s_baseline_db", "_status", "_gamma",
+                            "_hinf_sensitivity_factor", "_db_dc", "_db_nyquist", "_db_other_center",
+                            "_constraint_margin_db", "_iterations", "_solve_time_s"})
+        n.push_back(std::string(q) + m);
+    }
+    return n;
+  }();
+  return names;
+}
+
+const std::vector<std::string>& run_default_metric_names() {
+  static const std::vector<std::string> names = {"stable",
+                                                 "mu_peak",
+                                                 "pes_3sigma_baseline",
+                                                 "pes_3sigma_ddob",
+                                                 "pes_reduction_ratio",
+                                                 "q1_depth_db",
+                                                 "q2_depth_db",
+                                                 "peak_db",
+                                                 "peak_hz",
+                                                 "q1_gamma",
+                                                 "q2_gamma",
+                                                 "q1_iterations",
+                                                 "q2_iterations"};
+  return names;
+}
+
+Json run_metrics(const CaseStudyConfig& config, const CaseStudyComputation& computed) {
+  const CaseStudySummary& s = computed.summary;
+  const bool simulated = computed.completion == CaseStudyCompletion::simulated;
+  Json out;
+  out["stable"] = s.stable;
+  out["stability_verdict"] = filters::to_string(s.stability_verdict);
+  out["spectral_radius"] = number(s.closed_loop_spectral_radius);
+  out["mu_peak"] = number(s.mu_peak);
+  out["mu_peak_hz"] = number(s.mu_peak_hz);
+  const bool both = config.q1.enabled && config.q2.enabled;
+  const double ts = config.sample_time();
+  q_metrics("q1", computed.q1, s.q1, both ? config.q2.center_hz : 0.0, ts, out);
+  q_metrics("q2", computed.q2, s.q2, both ? config.q1.center_hz : 0.0, ts, out);
+  centre_metrics("q1", config.q1, s, out);
+  centre_metrics("q2", config.q2, s, out);
+  for (const char* name :
+       {"pes_3sigma_baseline", "pes_3sigma_ddob", "pes_reduction_ratio", "spectrum_outside_ddob",
+        "peak_db", "peak_hz", "s_peak_db_ddob", "s_peak_hz_ddob", "s_peak_db_baseline"})
+    out[name] = nullptr;
+  if (!simulated) return out;
+  out["pes_3sigma_baseline"] = number(s.pes_3sigma_baseline);
+  out["pes_3sigma_ddob"] = number(s.pes_3sigma_ddob);
+  out["pes_reduction_ratio"] = number(s.pes_reduction_ratio);
+  out["spectrum_outside_ddob"] = number(s.spectrum_check_outside_ddob);
+  out["s_peak_db_ddob"] = number(s.sensitivity_peak_db_ddob);
+  out["s_peak_hz_ddob"] = number(s.sensitivity_peak_hz_ddob);
+  out["s_peak_db_baseline"] = number(s.sensitivity_peak_db_baseline);
+  // The amplification the DDOBs add (the waterbed), |S_ddob / S_baseline| on the loop's grid.
+  const LoopAnalysis& loop = computed.loop;
+  Eigen::Index peak = 0;
+  double largest = -INFINITY;
+  for (Eigen::Index k = 0; k < loop.f_hz.size(); ++k) {
+    const double ratio = std::abs(loop.s_ddob[k] / loop.s_baseline[k]);
+    if (ratio > largest) {
+      largest = ratio;
+      peak = k;
+    }
+  }
+  if (loop.f_hz.size() > 0) {
+    out["peak_db"] = number(db(largest));
+    out["peak_hz"] = number(loop.f_hz[peak]);
+  }
+  return out;
+}
+
+}  // namespace qshape::experiments

@@ -1,0 +1,267 @@
+// The IEEJ benchmark case of issue 7 (experiments/configs/ieej-benchmark.toml), shortened: the
+// 9-case table, its outputs, and the bad-config cases (config keys of the benchmark model, an
+// infeasible Q specification, an unstable design), each naming the key, its line and what to
+// change, with nothing written.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "case_study/ieej_case_study.hpp"
+#include "config/case_study_config.hpp"
+#include "test_data.hpp"
+
+namespace qe = qshape::experiments;
+
+namespace {
+
+std::string shipped_config_text() {
+  std::ifstream in(qshape::testing::source_dir() / "experiments" / "configs" /
+                   "ieej-benchmark.toml");
+  REQUIRE(in.good());
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Replaces the first line starting with `key =` after the header `[table]`.
+std::string with_value(std::string text, const std::string& table, const std::string& key,
+                       const std::string& value) {
+  const std::size_t header = text.find("[" + table + "]");
+  REQUIRE(header != std::string::npos);
+  const std::size_t line = text.find("\n" + key + " =", header);
+  REQUIRE(line != std::string::npos);
+  const std::size_t end = text.find('\n', line + 1);
+  text.replace(line + 1, end - line - 1, key + " = " + value);
+  return text;
+}
+
+// The shipped config with a shorter record and a coarser grid (the design rule is unchanged).
+std::string shortened_text() {
+  std::string t = shipped_config_text();
+  t = with_value(t, "simulation", "samples", "8192");
+  t = with_value(t, "simulation", "settle_samples", "2048");
+  t = with_value(t, "simulation", "welch_segment_length", "2048");
+  t = with_value(t, "output", "frequency_points", "400");
+  t = with_value(t, "output", "formats", "[\"png\"]");
+  t = with_value(t, "output", "time_trace_samples", "1000");
+  return t;
+}
+
+int line_of(const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  REQUIRE(at != std::string::npos);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+}
+
+std::filesystem::path fresh_directory(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("qshape-ieej-test-" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+std::string error_of_run(const std::string& text, const std::filesystem::path& dir) {
+  try {
+    (void)qe::run_ieej_case_study(qe::parse_case_study_config(text, "ieej-short.toml"), dir);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("the shipped IEEJ config describes the benchmark case", "[ieej][config]") {
+  const qe::CaseStudyConfig c =
+      qe::parse_case_study_config(shipped_config_text(), "ieej-benchmark.toml");
+  CHECK(c.plant == qe::PlantModel::ieej_benchmark);
+  CHECK(c.sample_rate_hz == 50400.0);
+  CHECK(c.q1.auto_center);
+  CHECK(c.q2.auto_center);
+  CHECK(c.ieej.nominal_case == "RT");
+  CHECK(c.ieej.cases.size() == 9);
+  CHECK(c.ieej.substeps == 10);
+  CHECK(c.settle_samples + c.samples == 55440);  // the benchmark's 1.1 s
+  CHECK_THAT(c.locate("ieej.pzt_search_hz"), Catch::StartsWith("ieej-benchmark.toml:"));
+}
+
+TEST_CASE("the shortened IEEJ case gives a 9-case table of finite numbers", "[ieej][case_study]") {
+  const auto dir = fresh_directory("run");
+  const qe::CaseStudyConfig config = qe::parse_case_study_config(shortened_text(), "short.toml");
+  int progress_calls = 0;
+  const qe::IeejCaseStudySummary s = qe::run_ieej_case_study(
+      config, dir, [&progress_calls](const qe::CaseStudyProgress&) { ++progress_calls; });
+  INFO(qe::ieej_summary_text(s));
+  CHECK(progress_calls == 7 + 9);  // steps 1-5, 7, 8, and one line per case in step 6
+  REQUIRE(s.cases.size() == 9);
+  for (const qe::IeejCaseRow& r : s.cases) {
+    INFO("case " << r.name);
+    CHECK(r.simulated);
+    CHECK(std::isfinite(r.pes_3sigma_baseline_nm));
+    CHECK(std::isfinite(r.pes_3sigma_ddob_nm));
+    CHECK(std::isfinite(r.pes_ratio));
+    CHECK(std::isfinite(r.position_3sigma_ddob_nm));
+    CHECK(std::isfinite(r.pzt_max_ddob_nm));
+    CHECK(std::isfinite(r.mu_peak));
+    CHECK(r.pes_3sigma_baseline_nm > 0.0);
+    CHECK(r.pes_3sigma_ddob_nm > 0.0);
+    CHECK(r.baseline_poles.verdict == qshape::filters::NominalStabilityVerdict::stable);
+  }
+  // The bands lie at the baseline PES peaks, inside their search ranges.
+  CHECK(s.band1.automatic);
+  CHECK(s.band1.center_hz >= config.ieej.vcm_search_low_hz);
+  CHECK(s.band1.center_hz <= config.ieej.vcm_search_high_hz);
+  CHECK(s.band2.center_hz >= config.ieej.pzt_search_low_hz);
+  CHECK(s.band2.center_hz <= config.ieej.pzt_search_high_hz);
+  CHECK(s.q1.db_dc <= config.dc_db + 1e-4);
+  CHECK(s.q2.db_dc <= config.dc_db + 1e-4);
+  CHECK(s.q1.db_nyquist <= config.nyquist_db + 1e-4);
+  CHECK(s.q2.db_nyquist <= config.nyquist_db + 1e-4);
+  CHECK(s.q1.verification == "passed");
+  CHECK(s.q2.verification == "passed");
+
+  // The CSV and JSON tables hold the 9 rows; the figures it lists exist.
+  std::ifstream csv(dir / "ieej_cases.csv");
+  REQUIRE(csv.good());
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  CHECK(lines == 10);
+  std::ifstream in(dir / "summary.json");
+  REQUIRE(in.good());
+  const nlohmann::json j = nlohmann::json::parse(in);
+  REQUIRE(j["cases"].size() == 9);
+  for (const auto& row : j["cases"]) {
+    CHECK(row["pes_3sigma_baseline"].is_number());
+    CHECK(row["pes_3sigma_ddob"].is_number());
+    CHECK(row["mu_peak"].is_number());
+    CHECK(row["stability_verdict"].is_string());
+  }
+  CHECK(j["cases"][1]["case"] == "RT");
+  REQUIRE(j["figures"].size() == 5);  // 5 figures x png
+  for (const auto& f : j["figures"]) {
+    const auto path = dir / f.get<std::string>();
+    CHECK(std::filesystem::exists(path));
+    CHECK(std::filesystem::file_size(path) > 1000);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("IEEJ config errors name the key and the line", "[ieej][config]") {
+  auto error_of = [](const std::string& text) {
+    try {
+      (void)qe::parse_case_study_config(text, "bad.toml");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK(error_of("[q1]\ncenter_hz = \"auto\"\n") ==
+        "bad.toml:2: key 'q1.center_hz': \"auto\" needs plant.model = \"ieej_benchmark\" (set a "
+        "centre in Hz)");
+  CHECK(error_of("[q2]\ncenter_hz = \"peak\"\n") ==
+        "bad.toml:2: key 'q2.center_hz': expected a positive number (Hz) or \"auto\"");
+  CHECK(error_of("[ieej]\nsubsteps = 4\n") ==
+        "bad.toml:2: key 'ieej.substeps': only used with plant.model = \"ieej_benchmark\"");
+  CHECK_THAT(error_of("[plant]\nmodel = \"ieej\"\n"),
+             Catch::StartsWith("bad.toml:2: key 'plant.model': expected \"paper\"") &&
+                 Catch::Contains("\"ieej_benchmark\""));
+  const std::string ieej = shipped_config_text();
+  const int seed_line = static_cast<int>(std::count(ieej.begin(), ieej.end(), '\n')) + 3;
+  CHECK_THAT(error_of(ieej + "\n[disturbance]\nseed = 3\n"),
+             Catch::StartsWith("bad.toml:" + std::to_string(seed_line) +
+                               ": key 'disturbance.seed': not used with plant.model"));
+  const std::string reversed = with_value(ieej, "ieej", "vcm_search_hz", "[3000.0, 100.0]");
+  CHECK(error_of(reversed) ==
+        "bad.toml:" + std::to_string(line_of(reversed, "vcm_search_hz =")) +
+            ": key 'ieej.vcm_search_hz': expected [low, high] with low < high (Hz)");
+  CHECK_THAT(error_of(with_value(ieej, "ieej", "substeps", "0")),
+             Catch::Contains("key 'ieej.substeps': expected an integer in [1, 1000], got 0"));
+}
+
+TEST_CASE("IEEJ run-time config errors name the key, with nothing written", "[ieej][config]") {
+  const auto dir = fresh_directory("bad-keys");
+  const std::string text = shortened_text();
+  SECTION("an unknown case") {
+    const std::string t = with_value(text, "ieej", "cases", "[\"RT\", \"XT\"]");
+    const std::string what = error_of_run(t, dir);
+    CHECK_THAT(what, Catch::StartsWith("ieej-short.toml:" + std::to_string(line_of(t, "cases =")) +
+                                       ": key 'ieej.cases': no case 'XT'"));
+    CHECK_THAT(what, Catch::Contains("Nothing was written"));
+  }
+  SECTION("the nominal case not run") {
+    const std::string t = with_value(text, "ieej", "nominal_case", "\"HT\"");
+    CHECK_THAT(error_of_run(with_value(t, "ieej", "cases", "[\"RT\"]"), dir),
+               Catch::Contains("key 'ieej.nominal_case': case 'HT' is not among the cases run"));
+  }
+  SECTION("a sample rate that is not the benchmark's") {
+    const std::string t = with_value(text, "plant", "sample_rate_hz", "50000");
+    CHECK_THAT(
+        error_of_run(t, dir),
+        Catch::StartsWith("ieej-short.toml:" + std::to_string(line_of(t, "sample_rate_hz =")) +
+                          ": key 'plant.sample_rate_hz': expected 50400"));
+  }
+  SECTION("a missing data file") {
+    const std::string t = with_value(text, "ieej", "data_file", "\"/nonexistent/ieej.json\"");
+    CHECK_THAT(error_of_run(t, dir), Catch::Contains("key 'ieej.data_file'") &&
+                                         Catch::Contains("cannot open '/nonexistent/ieej.json'"));
+  }
+  CHECK_FALSE(std::filesystem::exists(dir));
+}
+
+TEST_CASE("an infeasible IEEJ Q specification names the key and the smallest feasible n_k",
+          "[ieej][case_study]") {
+  const auto dir = fresh_directory("infeasible");
+  const std::string t = with_value(shortened_text(), "q2", "n_k", "0");
+  const std::string what = error_of_run(t, dir);
+  CHECK_THAT(what, Catch::StartsWith("ieej-short.toml:" + std::to_string(line_of(t, "n_k = 0")) +
+                                     ": key 'q2.n_k'"));
+  CHECK_THAT(what, Catch::Contains("is infeasible"));
+  CHECK_THAT(what, Catch::Contains("Set q2.n_k to at least"));
+  CHECK_THAT(what, Catch::Contains("Nothing was written"));
+  CHECK_FALSE(std::filesystem::exists(dir));
+}
+
+TEST_CASE("an unstable IEEJ design names the Q keys and what to change", "[ieej][case_study]") {
+  // A VCM DDOB passband of 2 kHz reaches past the band where P̂1 holds (3 kHz): with the
+  // benchmark's RT plant the loop is unstable, although Theorem 1 (P = P̂) is satisfied.
+  const auto dir = fresh_directory("unstable");
+  const std::string t = with_value(shortened_text(), "q1", "bandwidth_hz", "2000.0");
+  const std::string what = error_of_run(t, dir);
+  CHECK_THAT(what, Catch::StartsWith("the DDOB designed on the nominal case RT makes the "
+                                     "benchmark's RT loop unstable"));
+  CHECK_THAT(what, Catch::Contains("Change the Q specification: ieej-short.toml:" +
+                                   std::to_string(line_of(t, "center_hz = \"auto\"")) +
+                                   ": key 'q1.center_hz' (auto: "));
+  CHECK_THAT(what, Catch::Contains(
+                       "ieej-short.toml:" + std::to_string(line_of(t, "bandwidth_hz = 2000.0")) +
+                       ": key 'q1.bandwidth_hz'"));
+  CHECK_THAT(what, Catch::Contains("key 'constraints.extra'; or switch a DDOB off with "
+                                   "q1.enabled / q2.enabled = false"));
+  CHECK_THAT(what, Catch::Contains("Nothing was written"));
+  CHECK_FALSE(std::filesystem::exists(dir));
+}
+
+TEST_CASE("an IEEJ run that fails while writing says what was written", "[ieej][case_study]") {
+  // A directory where the second table goes makes its atomic rename fail after the first table
+  // was written.
+  const auto dir = fresh_directory("half-written");
+  std::filesystem::create_directories(dir / "ieej_three_sigma.csv");
+  std::string t = with_value(shortened_text(), "output", "figures", "false");
+  t = with_value(t, "ieej", "cases", "[\"RT\"]");
+  try {
+    (void)qe::run_ieej_case_study(qe::parse_case_study_config(t, "ieej-short.toml"), dir);
+    FAIL("expected a failure");
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    CHECK_THAT(what, Catch::StartsWith("step 7 (figures): "));
+    CHECK_THAT(what, Catch::Contains("before the failure (1 files): ieej_pes_spectra.csv."));
+    CHECK_THAT(what, Catch::Contains("Not written: the remaining figures, ieej_cases.csv and "
+                                     "summary.json"));
+  }
+  CHECK(std::filesystem::exists(dir / "ieej_pes_spectra.csv"));
+  CHECK_FALSE(std::filesystem::exists(dir / "summary.json"));
+  CHECK_FALSE(std::filesystem::exists(dir / "ieej_cases.csv"));
+  std::filesystem::remove_all(dir);
+}
