@@ -1,9 +1,17 @@
-# Google Benchmark binaries: one per .cpp file in this directory, JSON output via --benchmark_out.
+# Google Benchmark binaries: one per .cpp file directly in this directory, JSON output via
+# --benchmark_out. Shared helpers live in support/ (a static library, never a benchmark binary).
+find_package(CLI11 CONFIG REQUIRED)  # also found by QshapeDependencies when experiments are built
+
+add_library(qshape_bench_support STATIC support/process_timer.cpp support/external_sdp_solver.cpp)
+target_include_directories(qshape_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+qshape_set_warnings(qshape_bench_support)
+
 file(GLOB _bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(_src ${_bench_sources})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
-  target_link_libraries(${_name} PRIVATE qshape_filters qshape_solver benchmark::benchmark fmt::fmt
+  target_link_libraries(${_name} PRIVATE qshape_bench_support qshape_filters qshape_solver
+                                         benchmark::benchmark CLI11::CLI11 fmt::fmt
                                          nlohmann_json::nlohmann_json)
   target_compile_definitions(${_name} PRIVATE QSHAPE_SHARED_DIR="${QSHAPE_SHARED_DIR}")
   qshape_set_warnings(${_name})

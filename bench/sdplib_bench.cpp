@@ -5,22 +5,16 @@
 // machines are shared; wall clock is reported as the counter wall_s. qshape: thread CPU time of
 // read_sdpa_file + solve in this process. CSDP/SDPA: rusage of the child process (which includes
 // reading the file and process start-up, about a millisecond), run single-threaded
-// (OMP_NUM_THREADS=1, OPENBLAS_NUM_THREADS=1, sdpa -numThreads 1) to match qshape.
+// (bench/support/process_timer.hpp; sdpa -numThreads 1) to match qshape.
 // Skipped: csdp or sdpa when /usr/bin/csdp or /usr/bin/sdpa is absent; everything without
 // ../shared/sdplib.
 //
 // Besides Google Benchmark's own output, writes a table of time ratios (qshape / other) and their
 // geometric means: --table_out=PATH (default sdplib_bench_table) writes PATH.json and PATH.csv.
 // Example: sdplib_bench --benchmark_filter='truss|hinf' --table_out=/tmp/sdplib
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -33,59 +27,18 @@
 
 #include "qshape/solver/io/sdpa_format.hpp"
 #include "qshape/solver/solve.hpp"
-
-extern char** environ;
+#include "support/process_timer.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace qshape::solver;
+using qshape::bench::ProcessRun;
+using qshape::bench::run_process;
+using qshape::bench::thread_cpu_seconds;
 
 constexpr const char* csdp_binary = "/usr/bin/csdp";
 constexpr const char* sdpa_binary = "/usr/bin/sdpa";
-
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-struct ProcessRun {
-  int exit_code = -1;
-  double cpu_s = 0.0;
-  double wall_s = 0.0;
-};
-
-// Runs argv with stdout/stderr to /dev/null and single-threaded BLAS/OpenMP.
-ProcessRun run_process(const std::vector<std::string>& argv) {
-  std::vector<std::string> env_strings{"OMP_NUM_THREADS=1", "OPENBLAS_NUM_THREADS=1",
-                                       "PATH=/usr/bin:/bin"};
-  std::vector<char*> args, env;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  for (auto& e : env_strings) env.push_back(e.data());
-  env.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  ProcessRun run;
-  const auto start = std::chrono::steady_clock::now();
-  pid_t pid = 0;
-  if (posix_spawn(&pid, args[0], &actions, nullptr, args.data(), env.data()) != 0) {
-    posix_spawn_file_actions_destroy(&actions);
-    return run;
-  }
-  posix_spawn_file_actions_destroy(&actions);
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  run.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-              1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
 
 void bench_qshape(benchmark::State& state, fs::path file) {
   SolverStatus status = SolverStatus::numerical_error;
