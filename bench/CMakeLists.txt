@@ -7,6 +7,10 @@ target_include_directories(qshape_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 qshape_set_warnings(qshape_bench_support)
 
 file(GLOB _bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The sweep throughput bench drives the sweep runner of the command line's library.
+if(NOT TARGET qshape_experiments)
+  list(REMOVE_ITEM _bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/sweep_throughput_bench.cpp)
+endif()
 foreach(_src ${_bench_sources})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
@@ -16,3 +20,6 @@ foreach(_src ${_bench_sources})
   target_compile_definitions(${_name} PRIVATE QSHAPE_SHARED_DIR="${QSHAPE_SHARED_DIR}")
   qshape_set_warnings(${_name})
 endforeach()
+if(TARGET sweep_throughput_bench)
+  target_link_libraries(sweep_throughput_bench PRIVATE qshape_experiments)
+endif()

@@ -13,7 +13,7 @@ struct BandpassQRequest {
   double bandwidth_hz = 0.0;
   int delay = 0;                      // m_i
   int fir_order = 0;                  // n_k
-  std::vector<MagnitudeLimit> extra;  // bounds for this Q only (e.g. at the other centre)
+  std::vector<MagnitudeLimit> extra{};  // bounds for this Q only (e.g. at the other centre)
 };
 
 // The QFilterSpec of the paper: F_nf the notch of (13) at center_hz with alpha = 1 - pi bw / fs,

@@ -20,14 +20,14 @@ struct PlotSeries {
   std::string label;   // legend entry
   LineDash dash = LineDash::solid;
   double line_width = 2.0;
-  std::optional<int> color_index;  // gnuplot linecolor index; default: the series' position
+  std::optional<int> color_index{};  // gnuplot linecolor index; default: the series' position
 };
 
 struct PlotAxis {
   std::string label;  // e.g. "Frequency [Hz]", "Magnitude [dB]"
   bool log_scale = false;
-  std::optional<double> min;
-  std::optional<double> max;
+  std::optional<double> min{};
+  std::optional<double> max{};
 };
 
 struct PlotPanel {
