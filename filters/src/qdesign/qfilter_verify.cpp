@@ -42,9 +42,9 @@ double hinf_norm_or_nan(const TransferFunction& h) {
   }
 }
 
-std::string format_db(double db) {
+std::string format_number(double value) {
   std::ostringstream s;
-  s << db;
+  s << value;
   return s.str();
 }
 
@@ -60,8 +60,8 @@ std::string infeasibility_message(const QFilterSpec& spec) {
   s << "too few to meet ";
   for (std::size_t i = 0; i < spec.constraints.size(); ++i) {
     if (i > 0) s << (i + 1 == spec.constraints.size() ? " and " : ", ");
-    s << "|Q| <= " << format_db(spec.constraints[i].eps_db) << " dB at " << spec.constraints[i].hz
-      << " Hz (constraints[" << i << "])";
+    s << "|Q| <= " << format_number(spec.constraints[i].eps_db) << " dB at "
+      << spec.constraints[i].hz << " Hz (constraints[" << i << "])";
   }
   s << "; increase nk (find_smallest_feasible_fir_order) or relax the bounds";
   return s.str();
@@ -308,7 +308,7 @@ void finish_design(const QFilterSpec& spec, QFilterDesign& design) {
   if (touchup.corrected_constraints > 0)
     design.message += "; " + std::to_string(touchup.corrected_constraints) +
                       " magnitude bound(s) restored exactly (taps moved by " +
-                      format_db(touchup.taps_change_l1) + " in l1)";
+                      format_number(touchup.taps_change_l1) + " in l1)";
   if (design.verification.overall() == CheckOutcome::failed)
     design.message += "; WARNING: a verification check failed (see verification)";
 }
