@@ -34,12 +34,18 @@ Feasibility feasibility(const QFilterSpec& spec, int fir_order, const QFilterSol
   }
 }
 
-// Adds the solver's reason when there is no design and no infeasibility certificate.
-void explain_failure(const solver::SolveResult& r, QFilterDesign& design) {
+// Solves a built problem (P form or reduced) and turns its solution into a design; without a
+// design and without an infeasibility certificate, the message gets the solver's reason.
+template <class BuiltProblem>
+QFilterDesign solve_built(const BuiltProblem& built, const solver::Options& options) {
+  const solver::SolveResult r = solver::solve(built.problem, options);
+  QFilterDesign design = design_from_solution(built, qfilter_status_from_solver(r.status), r.x,
+                                              r.iterations, r.solve_time_s);
   design.solver_backend = r.backend;
   if (!has_design(design.status) && design.status != QFilterStatus::infeasible &&
       design.status != QFilterStatus::almost_infeasible)
     design.message += ": " + r.message;
+  return design;
 }
 
 }  // namespace
@@ -60,23 +66,12 @@ void QFilterSolveOptions::validate() const {
 
 QFilterDesign design_optimal_qfilter(const QFilterSpec& spec, const QFilterSolveOptions& options) {
   options.validate();
-  if (options.formulation == QFilterFormulation::p_form) {
-    const QFilterConicProblem built = build_qfilter_problem(spec);
-    const solver::SolveResult r = solver::solve(built.problem, options.solver);
-    QFilterDesign design = design_from_solution(built, qfilter_status_from_solver(r.status), r.x,
-                                                r.iterations, r.solve_time_s);
-    explain_failure(r, design);
-    return design;
-  }
+  if (options.formulation == QFilterFormulation::p_form)
+    return solve_built(build_qfilter_problem(spec), options.solver);
   // With BackendKind::automatic the engine detects the diagonal-sum structure itself
   // (select_backend gives default_reduced_backend()), and keeps its one safeguard: a small
   // system whose refined structured solves lose accuracy near the end goes on with dense.
-  const QFilterReducedProblem built = build_qfilter_reduced_problem(spec);
-  const solver::SolveResult r = solver::solve(built.problem, options.solver);
-  QFilterDesign design = design_from_solution(built, qfilter_status_from_solver(r.status), r.x,
-                                              r.iterations, r.solve_time_s);
-  explain_failure(r, design);
-  return design;
+  return solve_built(build_qfilter_reduced_problem(spec), options.solver);
 }
 
 FirOrderSearch find_smallest_feasible_fir_order(const QFilterSpec& spec, int max_fir_order,
