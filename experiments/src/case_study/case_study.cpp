@@ -14,6 +14,7 @@
 #include "case_study/plants_step.hpp"
 #include "case_study/q_design_step.hpp"
 #include "case_study/simulation_step.hpp"
+#include "case_study/written_files.hpp"
 #include "plot/atomic_file.hpp"
 #include "qshape/filters/systems/frequency_response.hpp"
 
@@ -62,30 +63,6 @@ QFilterSummary disabled_q(const QChannelConfig& c) {
     throw CaseStudyNumericalError(stage + ": " + e.what());
   } catch (const std::exception& e) {
     throw std::runtime_error(stage + ": " + e.what());
-  }
-}
-
-// Re-throws the current exception with the list of files already written, keeping its kind.
-[[noreturn]] void rethrow_with_outputs(const WrittenFiles& written,
-                                       const std::filesystem::path& out_dir) {
-  std::ostringstream note;
-  const std::size_t n = written.figures.size() + written.data_files.size();
-  if (n == 0) {
-    note << " Nothing was written to " << out_dir.string() << ".";
-  } else {
-    note << " Written to " << out_dir.string() << " before the failure (" << n << " files):";
-    for (const auto& f : written.data_files) note << " " << f;
-    for (const auto& f : written.figures) note << " " << f;
-    note << ". Not written: the remaining figures and summary.json.";
-  }
-  try {
-    throw;
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string(e.what()) + note.str());
-  } catch (const CaseStudyNumericalError& e) {
-    throw CaseStudyNumericalError(e.what() + note.str());
-  } catch (const std::exception& e) {
-    throw std::runtime_error(e.what() + note.str());
   }
 }
 
@@ -274,7 +251,7 @@ CaseStudySummary run_case_study(const CaseStudyConfig& config, const std::filesy
     }
     return summary;
   } catch (...) {
-    rethrow_with_outputs(written, out_dir);
+    rethrow_with_outputs("", written, out_dir, "the remaining figures and summary.json");
   }
 }
 

@@ -26,23 +26,6 @@ PlotAxis log_frequency_axis(const LoopAnalysis& loop) {
   return PlotAxis{kFrequency, true, loop.f_hz[0], loop.f_hz[loop.f_hz.size() - 1]};
 }
 
-// Writes a figure (or only its table when figures are off) and records the files.
-void emit(const CaseStudyConfig& config, const Figure& figure, const DataTable& table,
-          const std::filesystem::path& out_dir, WrittenFiles& written) {
-  if (!config.figures) {
-    written.data_files.push_back(write_table(figure.name, table, out_dir).string());
-    return;
-  }
-  for (const auto& file : write_figure(figure, table, config.formats, out_dir)) {
-    const std::string ext = file.extension().string();
-    if (ext == ".png" || ext == ".svg") {
-      written.figures.push_back(file.string());
-    } else {
-      written.data_files.push_back(file.string());
-    }
-  }
-}
-
 void figure4(const CaseStudyConfig& config, const LoopAnalysis& loop,
              const std::filesystem::path& out_dir, WrittenFiles& written) {
   DataTable t;
@@ -70,7 +53,7 @@ void figure4(const CaseStudyConfig& config, const LoopAnalysis& loop,
                       {{"p1_phase_deg", "P_1"}, {"p1_hat_phase_deg", "P̂_1", LineDash::dashed}},
                       "bottom left",
                       {}});
-  emit(config, f, t, out_dir, written);
+  emit_figure(config, f, t, out_dir, written);
 }
 
 void figure5(const CaseStudyConfig& config, const LoopAnalysis& loop,
@@ -93,7 +76,7 @@ void figure5(const CaseStudyConfig& config, const LoopAnalysis& loop,
                        {"s_ddob_db", "VCM DDOB + MA DDOB", LineDash::dashed}},
                       "bottom right",
                       markers});
-  emit(config, f, t, out_dir, written);
+  emit_figure(config, f, t, out_dir, written);
 }
 
 void figure6(const CaseStudyConfig& config, const CaseStudyCurves& curves,
@@ -117,7 +100,7 @@ void figure6(const CaseStudyConfig& config, const CaseStudyCurves& curves,
                         c.actuator == "VCM" ? LineDash::dashed : LineDash::dash_dot, 1.8, color++});
   }
   f.panels.push_back(p);
-  emit(config, f, t, out_dir, written);
+  emit_figure(config, f, t, out_dir, written);
 }
 
 void figure7(const CaseStudyConfig& config, const CaseStudyCurves& curves,
@@ -163,7 +146,7 @@ void figure7(const CaseStudyConfig& config, const CaseStudyCurves& curves,
         {"predicted_ddob_db", "|S|^2 x disturbance spectrum", LineDash::dashed, 1.5, 7}},
        "top right",
        {}});
-  emit(config, f, t, out_dir, written);
+  emit_figure(config, f, t, out_dir, written);
 }
 
 void figure8(const CaseStudyConfig& config, const CaseStudyCurves& curves,
@@ -195,7 +178,7 @@ void figure8(const CaseStudyConfig& config, const CaseStudyCurves& curves,
                       {{"pes_ddob_nm", "VCM + MA DDOB", LineDash::solid, 1.0, 2}},
                       "top right",
                       {}});
-  emit(config, f, t, out_dir, written);
+  emit_figure(config, f, t, out_dir, written);
 }
 
 void q_filters(const CaseStudyConfig& config, const LoopAnalysis& loop,
@@ -222,7 +205,7 @@ void q_filters(const CaseStudyConfig& config, const LoopAnalysis& loop,
   t.add("limit_dc_db", Eigen::VectorXd::Constant(loop.f_hz.size(), config.dc_db));
   p.series.push_back({"limit_dc_db", "DC / Nyquist bound", LineDash::dotted, 1.5, 7});
   f.panels.push_back(p);
-  if (p.series.size() > 1) emit(config, f, t, out_dir, written);
+  if (p.series.size() > 1) emit_figure(config, f, t, out_dir, written);
 }
 
 void mu_and_weights(const CaseStudyConfig& config, const LoopAnalysis& loop,
@@ -255,7 +238,7 @@ void mu_and_weights(const CaseStudyConfig& config, const LoopAnalysis& loop,
                       {{"w1_db", "|W_1| (VCM)"}, {"w2_db", "|W_2| (MA)", LineDash::dashed}},
                       "top left",
                       {}});
-  emit(config, f, t, out_dir, written);
+  emit_figure(config, f, t, out_dir, written);
 }
 
 }  // namespace

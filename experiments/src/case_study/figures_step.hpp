@@ -9,6 +9,7 @@
 
 #include "case_study/loop_analysis_step.hpp"
 #include "case_study/simulation_step.hpp"
+#include "case_study/written_files.hpp"
 #include "config/case_study_config.hpp"
 
 namespace qshape::experiments {
@@ -25,11 +26,6 @@ struct CaseStudyCurves {
   std::vector<Figure6Curve> figure6;
   const PesSimulation* baseline = nullptr;
   const PesSimulation* ddob = nullptr;
-};
-
-struct WrittenFiles {
-  std::vector<std::string> figures;     // images, relative to the output directory
-  std::vector<std::string> data_files;  // CSV and gnuplot scripts
 };
 
 // Writes every table (and, when config.figures, every figure) into out_dir, appending to

@@ -10,6 +10,7 @@
 #include "case_study/case_study_errors.hpp"
 #include "case_study/ieej_figures.hpp"
 #include "case_study/ieej_simulation.hpp"
+#include "case_study/written_files.hpp"
 #include "plot/atomic_file.hpp"
 #include "qshape/filters/systems/frequency_response.hpp"
 
@@ -38,30 +39,6 @@ QFilterSummary summarize(const IeejBand& band, int delay, int n_k,
   s.hinf_sensitivity_factor = d->verification.hinf_sensitivity_factor;
   s.verification = std::string(filters::to_string(d->verification.overall()));
   return s;
-}
-
-// Re-throws the current exception with the list of files already written, keeping its kind.
-[[noreturn]] void rethrow_with_outputs(const std::string& stage, const WrittenFiles& written,
-                                       const std::filesystem::path& out_dir) {
-  std::ostringstream note;
-  const std::size_t n = written.figures.size() + written.data_files.size();
-  if (n == 0) {
-    note << " Nothing was written to " << out_dir.string() << ".";
-  } else {
-    note << " Written to " << out_dir.string() << " before the failure (" << n << " files):";
-    for (const auto& f : written.data_files) note << " " << f;
-    for (const auto& f : written.figures) note << " " << f;
-    note << ". Not written: the remaining figures, ieej_cases.csv and summary.json.";
-  }
-  try {
-    throw;
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string(e.what()) + note.str());
-  } catch (const CaseStudyNumericalError& e) {
-    throw CaseStudyNumericalError(stage + ": " + e.what() + note.str());
-  } catch (const std::exception& e) {
-    throw std::runtime_error(stage + ": " + e.what() + note.str());
-  }
 }
 
 }  // namespace
@@ -203,7 +180,8 @@ IeejCaseStudySummary run_ieej_case_study(const CaseStudyConfig& config,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     write_file_atomically(out_dir / "summary.json", ieej_summary_json(summary, config));
   } catch (...) {
-    rethrow_with_outputs(stage, written, out_dir);
+    rethrow_with_outputs(stage, written, out_dir,
+                         "the remaining figures, ieej_cases.csv and summary.json");
   }
   return summary;
 }

@@ -19,22 +19,6 @@ std::string number_label(double v, int precision = 4) {
   return s.str();
 }
 
-void emit(const CaseStudyConfig& config, const Figure& figure, const DataTable& table,
-          const std::filesystem::path& out_dir, WrittenFiles& written) {
-  if (!config.figures) {
-    written.data_files.push_back(write_table(figure.name, table, out_dir).string());
-    return;
-  }
-  for (const auto& file : write_figure(figure, table, config.formats, out_dir)) {
-    const std::string ext = file.extension().string();
-    if (ext == ".png" || ext == ".svg") {
-      written.figures.push_back(file.string());
-    } else {
-      written.data_files.push_back(file.string());
-    }
-  }
-}
-
 // A linear axis with automatic range, and a series in the default colour.
 PlotAxis axis(std::string label) {
   PlotAxis a;
@@ -94,7 +78,7 @@ void pes_spectra(const CaseStudyConfig& config, const IeejCurves& c,
             ": PES spectra (Welch, L = " + std::to_string(config.welch_segment_length) +
             "); dashed lines: DDOB centres";
   f.panels.push_back(p);
-  emit(config, f, t, out_dir, written);
+  emit_figure(config, f, t, out_dir, written);
 }
 
 void three_sigma(const CaseStudyConfig& config, const IeejCurves& c,
@@ -141,7 +125,7 @@ void three_sigma(const CaseStudyConfig& config, const IeejCurves& c,
                        line("position_3sigma_ddob_nm", "with VCM + PZT DDOB", LineDash::dashed)},
                       "bottom right",
                       {}});
-  emit(config, f, t, out_dir, written);
+  emit_figure(config, f, t, out_dir, written);
 }
 
 void sensitivity(const CaseStudyConfig& config, const IeejCurves& c,
@@ -163,7 +147,7 @@ void sensitivity(const CaseStudyConfig& config, const IeejCurves& c,
                        line("s_ddob_db", "VCM DDOB + PZT DDOB", LineDash::dashed)},
                       "bottom right",
                       centres(*c.summary)});
-  emit(config, f, t, out_dir, written);
+  emit_figure(config, f, t, out_dir, written);
 }
 
 void q_filters(const CaseStudyConfig& config, const IeejCurves& c,
@@ -189,7 +173,7 @@ void q_filters(const CaseStudyConfig& config, const IeejCurves& c,
   f.title = "IEEJ benchmark: optimal Q filters (|Q| <= " + number_label(config.dc_db) +
             " dB at DC, " + number_label(config.nyquist_db) + " dB at Nyquist)";
   f.panels.push_back(p);
-  if (!p.series.empty()) emit(config, f, t, out_dir, written);
+  if (!p.series.empty()) emit_figure(config, f, t, out_dir, written);
 }
 
 void mu(const CaseStudyConfig& config, const IeejCurves& c, const std::filesystem::path& out_dir,
@@ -220,7 +204,7 @@ void mu(const CaseStudyConfig& config, const IeejCurves& c, const std::filesyste
   f.name = "ieej_mu";
   f.title = "IEEJ benchmark: robust stability test (Theorem 2 holds where mu < 1)";
   f.panels.push_back(p);
-  emit(config, f, t, out_dir, written);
+  emit_figure(config, f, t, out_dir, written);
 }
 
 }  // namespace
