@@ -11,8 +11,8 @@ struct BandpassQRequest {
   std::string key;  // config table of the channel, "q1" or "q2" (for messages)
   double center_hz = 0.0;
   double bandwidth_hz = 0.0;
-  int delay = 0;                      // m_i
-  int fir_order = 0;                  // n_k
+  int delay = 0;                        // m_i
+  int fir_order = 0;                    // n_k
   std::vector<MagnitudeLimit> extra{};  // bounds for this Q only (e.g. at the other centre)
 };
 
