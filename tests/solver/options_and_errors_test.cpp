@@ -117,7 +117,7 @@ TEST_CASE("Limits and the interrupt callback give their statuses", "[options]") 
   Options almost;
   almost.tolerances = {1e-14, 1e-14, 1e-14, 1e-14};
   almost.reduced_tolerances = {1e-3, 1e-3, 1e-3, 1e-3};
-  almost.max_iterations = 12;
+  almost.max_iterations = 8;
   r = solve(g.problem, almost);
   INFO(r.full_report());
   CHECK(r.status == SolverStatus::almost_optimal);

@@ -6,9 +6,14 @@
 // whose (z, z) block is the identity instead of H, so that the huge and tiny eigenvalues of H
 // near the solution do not meet in one pivot block. It is factorised by Eigen's LDL' with
 // symmetric pivoting; quasi-definite matrices have an LDL' factorisation for every symmetric
-// permutation with n positive and p + m negative pivots (Vanderbei 1995), which factor() checks,
-// enlarging (dp, dd) and refactorising when it fails. solve() maps back dz = W^{-1} dz~.
+// permutation with n positive and p + m negative pivots (Vanderbei 1995), which factor() checks;
+// when the check fails (a tiny or wrong-signed pivot, common near the solution) the same matrix is
+// factorised by LU with partial pivoting, and only if that is singular too are (dp, dd) enlarged.
+// solve() maps back dz = W^{-1} dz~.
+#include <cmath>
+
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "backends/kkt_assembly.hpp"
 
@@ -50,14 +55,24 @@ class DenseBackend final : public KktBackend {
     Eigen::MatrixXd K0 = base_;
     K0.block(n_ + p_, 0, m_, n_) = Gs;
     K0.block(0, n_ + p_, n_, m_) = Gs.transpose();
-    for (int attempt = 0; attempt <= (reg.dynamic ? reg.max_retries : 0); ++attempt) {
-      Eigen::MatrixXd K = K0;
-      K.diagonal().head(n_).array() += used_.primal;
-      K.diagonal().tail(p_ + m_).array() -= used_.dual;
-      ldlt_.compute(K);
-      if (ldlt_.info() == Eigen::Success && inertia_ok(reg.threshold))
-        return attempt == 0 ? FactorStatus::ok : FactorStatus::regularized;
+    use_lu_ = false;
+    Eigen::MatrixXd K = regularized(K0, used_);
+    ldlt_.compute(K);
+    if (ldlt_.info() == Eigen::Success && inertia_ok(reg.threshold)) return FactorStatus::ok;
+    // Symmetric diagonal pivoting breaks down on the tiny pivots that the scaling produces near
+    // the solution; LU with partial pivoting factors the same (regularised, nonsingular) matrix
+    // stably, where enlarging the regularisation would spoil the directions.
+    lu_.compute(K);
+    const double rcond = lu_.rcond();
+    if (std::isfinite(rcond) && rcond > 1e-15) {
+      use_lu_ = true;
+      return FactorStatus::regularized;
+    }
+    for (int attempt = 1; attempt <= (reg.dynamic ? reg.max_retries : 0); ++attempt) {
       used_.grow();
+      ldlt_.compute(regularized(K0, used_));
+      if (ldlt_.info() == Eigen::Success && inertia_ok(reg.threshold))
+        return FactorStatus::regularized;
     }
     return FactorStatus::failed;
   }
@@ -68,7 +83,7 @@ class DenseBackend final : public KktBackend {
     rhs.head(n_) = rx;
     rhs.segment(n_, p_) = ry;
     scaling_->apply(ScalingOperator::W_inverse_transpose, rz, rhs.tail(m_));
-    const Vector d = ldlt_.solve(rhs);
+    const Vector d = use_lu_ ? Vector(lu_.solve(rhs)) : Vector(ldlt_.solve(rhs));
     dx = d.head(n_);
     dy = d.segment(n_, p_);
     dz.resize(m_);
@@ -78,6 +93,13 @@ class DenseBackend final : public KktBackend {
   Regularization used_regularization() const override { return used_; }
 
  private:
+  Eigen::MatrixXd regularized(const Eigen::MatrixXd& k0, const Regularization& reg) const {
+    Eigen::MatrixXd k = k0;
+    k.diagonal().head(n_).array() += reg.primal;
+    k.diagonal().tail(p_ + m_).array() -= reg.dual;
+    return k;
+  }
+
   // n positive pivots and p + m negative ones, none tiny.
   bool inertia_ok(double threshold) const {
     const Vector& D = ldlt_.vectorD();
@@ -93,6 +115,8 @@ class DenseBackend final : public KktBackend {
   Index n_ = 0, p_ = 0, m_ = 0;
   Eigen::MatrixXd G_, base_;
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  bool use_lu_ = false;  // the last factor() fell back to LU
   const ConeScaling* scaling_ = nullptr;
   Regularization used_;
 };

@@ -33,6 +33,38 @@ Vector diagonal_of_svec(ConstVectorRef v, Index n) {
   return d;
 }
 
+// The singular values l of P (ascending) and its right singular vectors, as the square roots of
+// the eigenvalues of P'P and its eigenvectors; false when l_min^2 / l_max^2 is below the level at
+// which those eigenvalues keep ~1e-8 relative accuracy.
+bool singular_pairs_by_eigenproblem(const Matrix& p, Vector& l, Matrix& v) {
+  const Index n = p.cols();
+  Matrix gram = Matrix::Zero(n, n);
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(p.transpose());
+  Eigen::SelfAdjointEigenSolver<Matrix> eig(gram);  // reads the lower triangle
+  if (eig.info() != Eigen::Success) return false;
+  const Vector& e = eig.eigenvalues();
+  const double accuracy_floor =
+      1e8 * static_cast<double>(n) * std::numeric_limits<double>::epsilon() * e(n - 1);
+  if (!(e(0) > accuracy_floor)) return false;
+  l = e.cwiseSqrt();
+  v = eig.eigenvectors();
+  return true;
+}
+
+// Largest alpha with I + alpha M >= 0 for symmetric M: -1 / lambda_min(M), or infinity.
+double step_to_boundary(const Matrix& m) {
+  Eigen::SelfAdjointEigenSolver<Matrix> eig(m, Eigen::EigenvaluesOnly);
+  const double smallest = eig.eigenvalues()(0);
+  return smallest < 0.0 ? -1.0 / smallest : std::numeric_limits<double>::infinity();
+}
+
+// B B' for square B, both triangles filled.
+Matrix gram_of_columns(const Matrix& b) {
+  Matrix out = Matrix::Zero(b.rows(), b.rows());
+  out.selfadjointView<Eigen::Lower>().rankUpdate(b);
+  return out.selfadjointView<Eigen::Lower>();
+}
+
 class PsdCone final : public Cone {
  public:
   explicit PsdCone(Index order) : n_(order) {}
@@ -47,9 +79,13 @@ class PsdCone final : public Cone {
     return eig.eigenvalues()(0);
   }
 
-  // NT scaling (CVXOPT, sec. 4.3): S = Ls Ls', Z = Lz Lz', Lz'Ls = U diag(l) V' (SVD), then
-  //   R = Ls V diag(l)^{-1/2},  R^{-1} = diag(l)^{-1/2} U' Lz',
-  // so that R'ZR = R^{-1} S R^{-T} = diag(l) and lambda = svec(diag(l)).
+  // NT scaling: S = Ls Ls', Z = Lz Lz', and the singular values l (right vectors V) of
+  // P = Lz'Ls; then
+  //   R = Ls V diag(l)^{-1/2},  R^{-1} = diag(l)^{1/2} V' Ls^{-1},
+  // so that R'ZR = R^{-1} S R^{-T} = diag(l) and lambda = svec(diag(l)) (CVXOPT, sec. 4.3).
+  // l^2 and V come from the symmetric eigenproblem of P'P = Ls' Z Ls (as in SDPT3), about four
+  // times cheaper than an SVD of P. Its eigenvalues carry absolute errors ~ n eps l_max^2, so
+  // when l is too spread for them to be accurate to ~1e-8 relative, the SVD of P is used.
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
                       VectorRef lambda) const override {
     Eigen::LLT<Matrix> chol_s(smat(s, n_));
@@ -57,16 +93,26 @@ class PsdCone final : public Cone {
     if (chol_s.info() != Eigen::Success || chol_z.info() != Eigen::Success) return false;
     const Matrix ls = chol_s.matrixL();
     const Matrix lz = chol_z.matrixL();
-    const Matrix product = lz.transpose() * ls;
-    Eigen::BDCSVD<Matrix> svd(product, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const Vector l = svd.singularValues();
+    Matrix product(n_, n_);
+    product.noalias() = lz.transpose().triangularView<Eigen::Upper>() * ls;
+    Vector l;
+    Matrix v;
+    if (!singular_pairs_by_eigenproblem(product, l, v)) {
+      Eigen::BDCSVD<Matrix> svd(product, Eigen::ComputeFullV);
+      l = svd.singularValues();
+      v = svd.matrixV();
+    }
     if (!(l.minCoeff() > 0.0) || !l.allFinite()) return false;
-    const Vector l_inv_sqrt = l.cwiseSqrt().cwiseInverse();
+    const Vector l_sqrt = l.cwiseSqrt();
     PsdScaling w;
-    w.R = ls * svd.matrixV() * l_inv_sqrt.asDiagonal();
-    w.R_inv = l_inv_sqrt.asDiagonal() * svd.matrixU().transpose() * lz.transpose();
-    w.V_inv = w.R_inv.transpose() * w.R_inv;
-    w.V = w.R * w.R.transpose();
+    w.R.noalias() = ls.triangularView<Eigen::Lower>() * v;
+    w.R *= l_sqrt.cwiseInverse().asDiagonal();
+    // R^{-1} = (Ls^{-T} V diag(l)^{1/2})'.
+    Matrix r_inv_t = v * l_sqrt.asDiagonal();
+    ls.transpose().triangularView<Eigen::Upper>().solveInPlace(r_inv_t);
+    w.R_inv = r_inv_t.transpose();
+    w.V = gram_of_columns(w.R);          // R R'
+    w.V_inv = gram_of_columns(r_inv_t);  // R^{-T} R^{-1}
     lambda = svec(Matrix(l.asDiagonal()));
     block = std::move(w);
     return true;
@@ -101,15 +147,21 @@ class PsdCone final : public Cone {
 
   // With V = L L' (Cholesky), V + alpha dV >= 0 <=> I + alpha L^{-1} dV L^{-T} >= 0, so
   // alpha* = -1 / lambda_min(L^{-1} dV L^{-T}) when that eigenvalue is negative.
+  // A diagonal V (the NT lambda) needs no factorisation: L = diag(v)^{1/2}.
   double max_step(ConstVectorRef v, ConstVectorRef dv) const override {
+    if (is_diagonal_svec(v, n_)) {
+      const Vector d = diagonal_of_svec(v, n_);
+      if (!(d.minCoeff() > 0.0)) return 0.0;
+      const Vector d_inv_sqrt = d.cwiseSqrt().cwiseInverse();
+      const Matrix M = d_inv_sqrt.asDiagonal() * smat(dv, n_) * d_inv_sqrt.asDiagonal();
+      return step_to_boundary(M);
+    }
     Eigen::LLT<Matrix> chol(smat(v, n_));
     if (chol.info() != Eigen::Success) return 0.0;
     const auto L = chol.matrixL();
     const Matrix X = L.solve(smat(dv, n_));           // L^{-1} dV
     const Matrix M = L.solve(Matrix(X.transpose()));  // L^{-1} dV L^{-T}
-    Eigen::SelfAdjointEigenSolver<Matrix> eig(0.5 * (M + M.transpose()), Eigen::EigenvaluesOnly);
-    const double smallest = eig.eigenvalues()(0);
-    return smallest < 0.0 ? -1.0 / smallest : std::numeric_limits<double>::infinity();
+    return step_to_boundary(0.5 * (M + M.transpose()));
   }
 
  private:
@@ -143,35 +195,8 @@ std::unique_ptr<Cone> make_psd_cone(Index order) {
 
 void apply_scaling(const PsdScaling& w, ScalingOperator op, ConstVectorRef in, VectorRef out) {
   const Index n = w.R.rows();
-  const Matrix X = smat(in, n);
-  Matrix Y;
-  switch (op) {
-    case ScalingOperator::W:
-      Y = w.R.transpose() * X * w.R;
-      break;
-    case ScalingOperator::W_inverse:
-      Y = w.R_inv.transpose() * X * w.R_inv;
-      break;
-    case ScalingOperator::W_transpose:
-      Y = w.R * X * w.R.transpose();
-      break;
-    case ScalingOperator::W_inverse_transpose:
-      Y = w.R_inv * X * w.R_inv.transpose();
-      break;
-    case ScalingOperator::H: {
-      if (w.V.size() > 0) {
-        Y = w.V * X * w.V;
-      } else {
-        const Matrix V = w.R * w.R.transpose();
-        Y = V * X * V;
-      }
-      break;
-    }
-    case ScalingOperator::H_inverse:
-      Y = w.V_inv * X * w.V_inv;
-      break;
-  }
-  out = svec(Y);
+  const Matrix b = congruence_of(w, op);
+  out = svec(Matrix(b * smat(in, n) * b.transpose()));
 }
 
 // Entry ((i,j), (k,l)) of X -> B X B' in svec coordinates (i >= j, k >= l):

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "cones/symmetric_congruence.hpp"
 #include "qshape/solver/cone_scaling.hpp"
 
 namespace qshape::solver {
@@ -110,7 +111,7 @@ void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector&
 
   // Right side B~ (H_X rx~ - rz_X) - (ry, rz_E), through the basis coordinates.
   const Eigen::MatrixXd rx_matrix = smat(rx_scaled, n);
-  const Eigen::MatrixXd t = v_ * rx_matrix * v_ - rz_x;
+  const Eigen::MatrixXd t = symmetric_congruence(v_, rx_matrix) - rz_x;
   const Vector coordinates = basis_coordinates(t);
   const Vector rhs_d = rows.equality * coordinates - ry;
 
@@ -130,7 +131,7 @@ void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector&
 
   // dz_X = B~'w - rx~;  dx = -(rz_X + H_X dz_X) ./ d.
   const Eigen::MatrixXd dz_x = basis_combination(dual_coordinates, L) - rx_matrix;
-  const Eigen::MatrixXd u = -(rz_x + v_ * dz_x * v_);
+  const Eigen::MatrixXd u = -(rz_x + symmetric_congruence(v_, dz_x));
   dx = svec(u).cwiseQuotient(rows.column_scale);
   dz.resize(svec_n + cone_rows);
   dz.head(svec_n) = svec(dz_x);
