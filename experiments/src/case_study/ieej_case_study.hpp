@@ -15,28 +15,11 @@
 #include <vector>
 
 #include "case_study/case_study.hpp"
+#include "case_study/ieej_computation.hpp"
 #include "case_study/ieej_design.hpp"
 #include "config/case_study_config.hpp"
 
 namespace qshape::experiments {
-
-struct IeejCaseRow {
-  std::string name;
-  double vcm_freq_factor = 1.0, pzt_freq_factor = 1.0, pzt_gain = 1.0;
-  bool simulated = false;  // false when the loop with DDOBs is unstable (then NaN below)
-  double pes_3sigma_baseline_nm = 0.0;
-  double pes_3sigma_ddob_nm = 0.0;
-  double pes_ratio = 0.0;                    // baseline / ddob (> 1: the DDOBs help)
-  double position_3sigma_baseline_nm = 0.0;  // the benchmark's 3 sigma of y_c (fine grid)
-  double position_3sigma_ddob_nm = 0.0;
-  double pzt_max_baseline_nm = 0.0;  // the benchmark's max |y_pc|
-  double pzt_max_ddob_nm = 0.0;
-  IeejLoopPoles baseline_poles;
-  IeejLoopPoles ddob_poles;
-  bool stable = false;  // the maps from d_p and d_RRO are stable (verdict stable or hidden modes)
-  double mu_peak = 0.0, mu_peak_hz = 0.0;
-  double mu_baseline_peak = 0.0;
-};
 
 struct IeejCaseStudySummary {
   std::string config_source;

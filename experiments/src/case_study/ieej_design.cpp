@@ -228,6 +228,15 @@ IeejCaseAnalysis analyze_ieej_case(const CaseStudyConfig& config, const IeejMode
   a.ddob_poles = ieej_loop_poles(ddob_loop, design.ddob.is_active(2) ? 2 : 0);
   a.s_baseline = filters::frequency_response(base_loop, grid.w, 0, 0);
   a.s_ddob = filters::frequency_response(ddob_loop, grid.w, 0, 0);
+  const auto at_centre = [&](const IeejBand& band, SensitivityAt& at) {
+    if (!band.enabled) return;
+    const Eigen::VectorXd w = filters::hz_to_rad_per_sample(
+        Eigen::VectorXd::Constant(1, band.center_hz), models.sample_time);
+    at.baseline_db = filters::magnitude_db(filters::frequency_response(base_loop, w, 0, 0))[0];
+    at.ddob_db = filters::magnitude_db(filters::frequency_response(ddob_loop, w, 0, 0))[0];
+  };
+  at_centre(design.band1, a.at_q1);
+  at_centre(design.band2, a.at_q2);
   const Eigen::VectorXcd g1 = filters::frequency_response(c.g1, grid.w);
   const Eigen::VectorXcd g2 = filters::frequency_response(c.g2, grid.w);
   const Eigen::VectorXcd p1 = filters::frequency_response(models.p1_hat.model, grid.w);

@@ -2,12 +2,14 @@
 // IEEJ benchmark case, steps 3-5: the DDOB bands from the baseline PES spectrum, the optimal Q
 // filters, the DDOB designed once on the nominal case (Theorem 1 with P = P̂), and for every case
 // the poles of the implemented loop, the sensitivity and the mu of (12).
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "case_study/case_study.hpp"
 #include "case_study/ieej_models.hpp"
 #include "config/case_study_config.hpp"
 #include "qshape/filters/dob/ddob.hpp"
@@ -72,6 +74,9 @@ struct IeejCaseAnalysis {
   Eigen::VectorXd mu;                   // mu of (12) with the case's weights
   double mu_peak = 0.0, mu_peak_hz = 0.0;
   double mu_baseline_peak = 0.0;  // same weights, Q = 0 (the baseline's own test)
+  // 20 log10 |S| at the centre of each enabled DDOB band (design.band1, band2), with and
+  // without the DDOBs; NaN for a disabled channel.
+  SensitivityAt at_q1{NAN, NAN}, at_q2{NAN, NAN};
 };
 
 struct IeejFrequencyGrid {

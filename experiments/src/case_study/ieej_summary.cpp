@@ -32,6 +32,11 @@ nlohmann::json band_json(const IeejBand& b, const QFilterSummary& q) {
   return j;
 }
 
+// 20 log10 |S| at a DDOB centre with and without the DDOBs (null for a disabled channel).
+nlohmann::json at_center(const SensitivityAt& s) {
+  return {{"baseline", number(s.baseline_db)}, {"ddob", number(s.ddob_db)}};
+}
+
 std::string verdict(const IeejLoopPoles& p) {
   return filters::to_string(p.verdict);
 }
@@ -104,7 +109,9 @@ std::string ieej_summary_json(const IeejCaseStudySummary& s, const CaseStudyConf
                      {"baseline_spectral_radius", number(r.baseline_poles.spectral_radius)},
                      {"mu_peak", number(r.mu_peak)},
                      {"mu_peak_hz", number(r.mu_peak_hz)},
-                     {"mu_baseline_peak", number(r.mu_baseline_peak)}});
+                     {"mu_baseline_peak", number(r.mu_baseline_peak)},
+                     {"sensitivity_at_centers_db",
+                      {{"vcm_ddob", at_center(r.s_at_q1)}, {"pzt_ddob", at_center(r.s_at_q2)}}}});
   }
   j["cases"] = cases;
   j["simulation"] = {{"samples", config.samples},
