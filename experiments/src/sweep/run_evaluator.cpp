@@ -1,6 +1,7 @@
 #include "sweep/run_evaluator.hpp"
 
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <sstream>
@@ -10,6 +11,9 @@
 
 #include "case_study/case_study.hpp"
 #include "case_study/case_study_errors.hpp"
+#include "case_study/ieej_computation.hpp"
+#include "qshape/filters/plants/ieej_benchmark.hpp"
+#include "sweep/run_ieej_design_cache.hpp"
 #include "sweep/run_metrics.hpp"
 #include "sweep/run_parameters.hpp"
 #include "sweep/run_plant_cache.hpp"
@@ -44,19 +48,55 @@ BaseConfig load_base_config(const SweepSpec& spec, const std::string& name) {
   return {text.str(), parse_case_study_config(text.str(), path.string())};
 }
 
+// The point's config and, for the IEEJ benchmark, the case it evaluates (the `plant` parameter).
+struct ResolvedPoint {
+  CaseStudyConfig config;
+  std::string ieej_case;
+};
+
+// The shared computations the points need, one key per point (run_plant_cache.hpp,
+// run_ieej_design_cache.hpp).
+struct PointKeys {
+  std::vector<std::string> plants;        // paper plant points
+  std::vector<std::string> ieej_designs;  // IEEJ benchmark points
+};
+
+// The IEEJ benchmark data a config reads (ieej.data_file, "" = the installed file): part of what
+// the points depend on besides their parameters.
+std::string ieej_data_text(const CaseStudyConfig& config) {
+  const std::filesystem::path path = config.ieej.data_file.empty()
+                                         ? filters::plants::ieej_benchmark_path()
+                                         : std::filesystem::path(config.ieej.data_file);
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw std::invalid_argument(config.locate("ieej.data_file") + ": cannot read '" +
+                                path.string() + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 class RunEvaluator final : public PointEvaluator {
  public:
   explicit RunEvaluator(const SweepSpec& spec)
-      : descriptor_(run_experiment_descriptor()), plants_(check_and_load(spec)) {}
+      : descriptor_(run_experiment_descriptor()),
+        keys_(check_and_load(spec)),
+        plants_(keys_.plants),
+        ieej_designs_(keys_.ieej_designs) {}
 
   const ExperimentDescriptor& descriptor() const override { return descriptor_; }
   std::string fingerprint() const override { return fingerprint_; }
 
   PointOutcome evaluate(const nlohmann::json& p,
                         const std::vector<std::string>& metrics) const override {
-    const CaseStudyConfig config = resolve(p);  // bad parameters: std::invalid_argument
+    const ResolvedPoint point = resolve(p);  // bad parameters: std::invalid_argument
+    const CaseStudyConfig& config = point.config;
     PointOutcome outcome;
     try {
+      if (config.plant == PlantModel::ieej_benchmark) {
+        evaluate_ieej(p, point, metrics, outcome);
+        return outcome;
+      }
       const auto plants = plants_.plants_for(config);
       const CaseStudyComputeOptions options{Figure6Designs::skip, UnstableLoopHandling::report};
       const CaseStudyComputation computed = compute_case_study(config, *plants, options);
@@ -80,6 +120,60 @@ class RunEvaluator final : public PointEvaluator {
     for (const auto& name : metrics) outcome.metrics[name] = nullptr;
   }
 
+  // One case of the IEEJ benchmark against the design on ieej.nominal_case (shared by the points
+  // with the same parameters but the case): steps 5-6 of the case study for that case.
+  void evaluate_ieej(const nlohmann::json& p, const ResolvedPoint& point,
+                     const std::vector<std::string>& metrics, PointOutcome& outcome) const {
+    const CaseStudyConfig& config = point.config;
+    const auto nominal = ieej_designs_.design_for(ieej_design_key(p), config);
+    const IeejModels& models = nominal->models;
+    std::size_t k = 0;
+    while (k < models.cases.size() && models.cases[k].info.name != point.ieej_case) ++k;
+    if (k == models.cases.size())
+      throw std::invalid_argument(
+          fmt::format("{}parameter 'plant': no case '{}' in the benchmark "
+                      "data {}",
+                      plant_where(), point.ieej_case, models.data_file));
+    const IeejCaseAnalysis analysis =
+        analyze_ieej_case(config, models, models.cases[k], nominal->design, nominal->grid);
+    const IeejCaseResult result = simulate_ieej_case(config, *nominal, k, analysis);
+    const nlohmann::json all = run_metrics(*nominal, analysis, result.row);
+    for (const auto& name : metrics) outcome.metrics[name] = all.value(name, nlohmann::json());
+    if (!result.row.stable) {
+      const IeejLoopPoles& poles = result.row.ddob_poles;
+      outcome.status = "unstable";
+      outcome.message = fmt::format(
+          "the loop of case {} with the DDOBs designed on {} is unstable (verdict {}, spectral "
+          "radius {:g} without the observer copies' poles at z = 1, {} poles on or outside the "
+          "unit circle); its PES with DDOBs is not simulated",
+          point.ieej_case, config.ieej.nominal_case, filters::to_string(poles.verdict),
+          poles.spectral_radius_without_copies, poles.poles_on_or_outside);
+      return;
+    }
+    q_status_of({&nominal->design.q1, &nominal->design.q2}, outcome);
+  }
+
+  // "FILE:LINE: " of the plant parameter in the sweep file, when known.
+  std::string plant_where() const {
+    const auto it = locations_.find("plant");
+    return it == locations_.end() ? std::string()
+                                  : fmt::format("{}:{}: ", it->second.source, it->second.line);
+  }
+
+  // almost_optimal when a Q design met only the solver's reduced tolerances.
+  static void q_status_of(std::initializer_list<const std::optional<filters::QFilterDesign>*> qs,
+                          PointOutcome& outcome) {
+    int channel = 0;
+    for (const auto* q : qs) {
+      ++channel;
+      if (*q && (*q)->status != filters::QFilterStatus::optimal) {
+        outcome.status = std::string(filters::to_string((*q)->status));
+        outcome.message +=
+            (outcome.message.empty() ? "" : "; ") + fmt::format("q{}: ", channel) + (*q)->message;
+      }
+    }
+  }
+
   // ok; unstable (the loop with DDOBs, PES not simulated); almost_optimal (a Q design met only
   // the solver's reduced tolerances: metrics recorded, flagged as for the qfilter base).
   static void status_of(const CaseStudyComputation& c, PointOutcome& outcome) {
@@ -92,34 +186,36 @@ class RunEvaluator final : public PointEvaluator {
       for (const auto& m : s.stability_messages) outcome.message += "; " + m;
       return;
     }
-    for (const auto* q : {&c.q1, &c.q2}) {
-      if (*q && (*q)->status != filters::QFilterStatus::optimal) {
-        outcome.status = std::string(filters::to_string((*q)->status));
-        outcome.message += (outcome.message.empty() ? "" : "; ") +
-                           std::string(q == &c.q1 ? "q1: " : "q2: ") + (*q)->message;
-      }
-    }
+    q_status_of({&c.q1, &c.q2}, outcome);
   }
 
-  CaseStudyConfig resolve(const nlohmann::json& p) const {
+  ResolvedPoint resolve(const nlohmann::json& p) const {
     const auto& name = p.at("config");
     check_run_parameter("config", name);
     const auto it = configs_.find(name.get<std::string>());
     if (it == configs_.end())
       throw std::invalid_argument("parameter 'config': '" + name.get<std::string>() +
                                   "' is not a config of this sweep");
-    CaseStudyConfig config = it->second;
-    apply_run_parameters(p, locations_, config);
-    // compute_case_study runs the paper's plant; the IEEJ benchmark has its own pipeline
-    // (ieej_case_study.hpp), not yet a sweep base.
-    if (config.plant != PlantModel::paper)
-      throw std::invalid_argument(config.locate("plant.model") +
-                                  ": the sweep base 'run' runs the paper plant (\"paper\") only");
-    return config;
+    ResolvedPoint point{it->second, {}};
+    // A plant case of the other plant model is rejected here, naming 'plant'.
+    apply_run_parameters(p, locations_, point.config);
+    const CaseStudyConfig& config = point.config;
+    if (config.plant == PlantModel::ieej_benchmark) {
+      // A point is one case of the benchmark (a row of `qshape run`'s table of the cases).
+      const auto plant = p.find("plant");
+      if (plant == p.end() || plant->is_null())
+        throw std::invalid_argument(fmt::format(
+            "parameter 'plant': the run config '{}' runs the IEEJ benchmark ({}), and a point "
+            "evaluates one of its cases: set 'plant' (an axis or a parameter) to a case, e.g. "
+            "\"{}\"",
+            name.get<std::string>(), config.locate("plant.model"), config.ieej.nominal_case));
+      point.ieej_case = plant->get<std::string>();
+    }
+    return point;
   }
 
-  // Checks the sweep's values, loads its configs and returns the plant keys its points need.
-  std::vector<std::string> check_and_load(const SweepSpec& spec) {
+  // Checks the sweep's values, loads its configs and returns the keys its points need.
+  PointKeys check_and_load(const SweepSpec& spec) {
     std::set<std::string> config_names;
     const auto check = [&](const std::string& name, const nlohmann::json& value, int line,
                            const std::string& key) {
@@ -154,6 +250,7 @@ class RunEvaluator final : public PointEvaluator {
       try {
         BaseConfig base = load_base_config(spec, name);
         texts += name + "\n" + base.text + "\n";
+        if (base.config.plant == PlantModel::ieej_benchmark) texts += ieej_data_text(base.config);
         configs_.emplace(name, std::move(base.config));
       } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(sweep_key(spec, config_line, config_key) + ": " + e.what());
@@ -161,10 +258,14 @@ class RunEvaluator final : public PointEvaluator {
     }
     // The configs' content is part of the sweep: --resume refuses a sweep whose configs changed.
     fingerprint_ = fnv1a_hex(texts);
-    std::vector<std::string> keys;
+    PointKeys keys;
     for (const auto& point : expand_points(spec)) {
       try {
-        keys.push_back(plant_key(resolve(point.parameters)));
+        const CaseStudyConfig config = resolve(point.parameters).config;
+        if (config.plant == PlantModel::ieej_benchmark)
+          keys.ieej_designs.push_back(ieej_design_key(point.parameters));
+        else
+          keys.plants.push_back(plant_key(config));
       } catch (const std::invalid_argument&) {
         // An invalid point becomes a row with its message when it is evaluated.
       }
@@ -176,7 +277,9 @@ class RunEvaluator final : public PointEvaluator {
   std::map<std::string, CaseStudyConfig> configs_;  // by the name the sweep gives
   std::map<std::string, KeyLocation> locations_;    // parameter -> its line in the sweep file
   std::string fingerprint_;
-  RunPlantCache plants_;  // last: built from the above
+  PointKeys keys_;                   // built from the above
+  RunPlantCache plants_;             // from keys_
+  RunIeejDesignCache ieej_designs_;  // from keys_
 };
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <complex>
 #include <numbers>
 
+#include "qshape/filters/systems/frequency_response.hpp"
+
 namespace qshape::experiments {
 namespace {
 
@@ -42,16 +44,44 @@ void q_metrics(const std::string& prefix, const std::optional<filters::QFilterDe
   out[prefix + "_solve_time_s"] = design->solve_time_s;
 }
 
-// The sensitivity metrics at one Q centre.
-void centre_metrics(const std::string& prefix, const QChannelConfig& channel,
-                    const CaseStudySummary& summary, Json& out) {
+// The sensitivity metrics at one Q centre (`at` null: not available).
+void centre_metrics(const std::string& prefix, const SensitivityAt* at, Json& out) {
   out[prefix + "_depth_db"] = out[prefix + "_s_ddob_db"] = out[prefix + "_s_baseline_db"] = nullptr;
-  if (!channel.enabled) return;
+  if (at == nullptr) return;
+  out[prefix + "_depth_db"] = number(at->ddob_db - at->baseline_db);
+  out[prefix + "_s_ddob_db"] = number(at->ddob_db);
+  out[prefix + "_s_baseline_db"] = number(at->baseline_db);
+}
+
+const SensitivityAt* paper_centre(const QChannelConfig& channel, const CaseStudySummary& summary) {
+  if (!channel.enabled) return nullptr;
   const auto it = summary.sensitivity_db.find(sensitivity_key(channel.center_hz));
-  if (it == summary.sensitivity_db.end()) return;
-  out[prefix + "_depth_db"] = number(it->second.ddob_db - it->second.baseline_db);
-  out[prefix + "_s_ddob_db"] = number(it->second.ddob_db);
-  out[prefix + "_s_baseline_db"] = number(it->second.baseline_db);
+  return it == summary.sensitivity_db.end() ? nullptr : &it->second;
+}
+
+// The amplification the DDOBs add (the waterbed): max_f |S_ddob / S_baseline| on the grid.
+void amplification_metrics(const Eigen::VectorXd& f_hz, const Eigen::VectorXcd& s_ddob,
+                           const Eigen::VectorXcd& s_baseline, Json& out) {
+  Eigen::Index peak = 0;
+  double largest = -INFINITY;
+  for (Eigen::Index k = 0; k < f_hz.size(); ++k) {
+    const double ratio = std::abs(s_ddob[k] / s_baseline[k]);
+    if (ratio > largest) {
+      largest = ratio;
+      peak = k;
+    }
+  }
+  if (f_hz.size() > 0) {
+    out["peak_db"] = number(db(largest));
+    out["peak_hz"] = number(f_hz[peak]);
+  }
+}
+
+// Every metric null, then the Q designs' (shared by both plants).
+Json null_metrics() {
+  Json out;
+  for (const auto& name : run_metric_names()) out[name] = nullptr;
+  return out;
 }
 
 }  // namespace
@@ -71,11 +101,17 @@ const std::vector<std::string>& run_metric_names() {
                                   "peak_hz",
                                   "s_peak_db_ddob",
                                   "s_peak_hz_ddob",
-                                  "s_peak_db_baseline"};
+                                  "s_peak_db_baseline",
+                                  "position_3sigma_baseline",
+                                  "position_3sigma_ddob",
+                                  "pzt_max_baseline",
+                                  "pzt_max_ddob",
+                                  "mu_baseline_peak"};
     for (const char* q : {"q1", "q2"}) {
-      for (const char* m : {"_depth_db", "_s_ddob_db", "_s_baseline_db", "_status", "_gamma",
-                            "_hinf_sensitivity_factor", "_db_dc", "_db_nyquist", "_db_other_center",
-                            "_constraint_margin_db", "_iterations", "_solve_time_s"})
+      for (const char* m :
+           {"_center_hz", "_depth_db", "_s_ddob_db", "_s_baseline_db", "_status", "_gamma",
+            "_hinf_sensitivity_factor", "_db_dc", "_db_nyquist", "_db_other_center",
+            "_constraint_margin_db", "_iterations", "_solve_time_s"})
         n.push_back(std::string(q) + m);
     }
     return n;
@@ -103,7 +139,7 @@ const std::vector<std::string>& run_default_metric_names() {
 Json run_metrics(const CaseStudyConfig& config, const CaseStudyComputation& computed) {
   const CaseStudySummary& s = computed.summary;
   const bool simulated = computed.completion == CaseStudyCompletion::simulated;
-  Json out;
+  Json out = null_metrics();
   out["stable"] = s.stable;
   out["stability_verdict"] = filters::to_string(s.stability_verdict);
   out["spectral_radius"] = number(s.closed_loop_spectral_radius);
@@ -113,12 +149,10 @@ Json run_metrics(const CaseStudyConfig& config, const CaseStudyComputation& comp
   const double ts = config.sample_time();
   q_metrics("q1", computed.q1, s.q1, both ? config.q2.center_hz : 0.0, ts, out);
   q_metrics("q2", computed.q2, s.q2, both ? config.q1.center_hz : 0.0, ts, out);
-  centre_metrics("q1", config.q1, s, out);
-  centre_metrics("q2", config.q2, s, out);
-  for (const char* name :
-       {"pes_3sigma_baseline", "pes_3sigma_ddob", "pes_reduction_ratio", "spectrum_outside_ddob",
-        "peak_db", "peak_hz", "s_peak_db_ddob", "s_peak_hz_ddob", "s_peak_db_baseline"})
-    out[name] = nullptr;
+  if (config.q1.enabled) out["q1_center_hz"] = config.q1.center_hz;
+  if (config.q2.enabled) out["q2_center_hz"] = config.q2.center_hz;
+  centre_metrics("q1", paper_centre(config.q1, s), out);
+  centre_metrics("q2", paper_centre(config.q2, s), out);
   if (!simulated) return out;
   out["pes_3sigma_baseline"] = number(s.pes_3sigma_baseline);
   out["pes_3sigma_ddob"] = number(s.pes_3sigma_ddob);
@@ -127,21 +161,46 @@ Json run_metrics(const CaseStudyConfig& config, const CaseStudyComputation& comp
   out["s_peak_db_ddob"] = number(s.sensitivity_peak_db_ddob);
   out["s_peak_hz_ddob"] = number(s.sensitivity_peak_hz_ddob);
   out["s_peak_db_baseline"] = number(s.sensitivity_peak_db_baseline);
-  // The amplification the DDOBs add (the waterbed), |S_ddob / S_baseline| on the loop's grid.
-  const LoopAnalysis& loop = computed.loop;
+  amplification_metrics(computed.loop.f_hz, computed.loop.s_ddob, computed.loop.s_baseline, out);
+  return out;
+}
+
+Json run_metrics(const IeejNominalDesign& nominal, const IeejCaseAnalysis& analysis,
+                 const IeejCaseRow& row) {
+  const IeejDesign& d = nominal.design;
+  Json out = null_metrics();
+  out["stable"] = row.stable;
+  out["stability_verdict"] = filters::to_string(row.ddob_poles.verdict);
+  out["spectral_radius"] = number(row.ddob_poles.spectral_radius);
+  out["mu_peak"] = number(row.mu_peak);
+  out["mu_peak_hz"] = number(row.mu_peak_hz);
+  out["mu_baseline_peak"] = number(row.mu_baseline_peak);
+  const bool both = d.band1.enabled && d.band2.enabled;
+  const double ts = nominal.models.sample_time;
+  q_metrics("q1", d.q1, nominal.q1, both ? d.band2.center_hz : 0.0, ts, out);
+  q_metrics("q2", d.q2, nominal.q2, both ? d.band1.center_hz : 0.0, ts, out);
+  if (d.band1.enabled) out["q1_center_hz"] = d.band1.center_hz;
+  if (d.band2.enabled) out["q2_center_hz"] = d.band2.center_hz;
+  centre_metrics("q1", d.band1.enabled ? &row.s_at_q1 : nullptr, out);
+  centre_metrics("q2", d.band2.enabled ? &row.s_at_q2 : nullptr, out);
+  // The baseline loop is the benchmark's own (stable): its run is there in every case.
+  out["pes_3sigma_baseline"] = number(row.pes_3sigma_baseline_nm);
+  out["position_3sigma_baseline"] = number(row.position_3sigma_baseline_nm);
+  out["pzt_max_baseline"] = number(row.pzt_max_baseline_nm);
+  if (!row.simulated) return out;
+  out["pes_3sigma_ddob"] = number(row.pes_3sigma_ddob_nm);
+  out["pes_reduction_ratio"] = number(row.pes_ratio);
+  out["position_3sigma_ddob"] = number(row.position_3sigma_ddob_nm);
+  out["pzt_max_ddob"] = number(row.pzt_max_ddob_nm);
+  const Eigen::VectorXd sd = filters::magnitude_db(analysis.s_ddob);
+  const Eigen::VectorXd sb = filters::magnitude_db(analysis.s_baseline);
   Eigen::Index peak = 0;
-  double largest = -INFINITY;
-  for (Eigen::Index k = 0; k < loop.f_hz.size(); ++k) {
-    const double ratio = std::abs(loop.s_ddob[k] / loop.s_baseline[k]);
-    if (ratio > largest) {
-      largest = ratio;
-      peak = k;
-    }
+  if (sd.size() > 0) {
+    out["s_peak_db_ddob"] = number(sd.maxCoeff(&peak));
+    out["s_peak_hz_ddob"] = number(nominal.grid.f_hz[peak]);
+    out["s_peak_db_baseline"] = number(sb.maxCoeff());
   }
-  if (loop.f_hz.size() > 0) {
-    out["peak_db"] = number(db(largest));
-    out["peak_hz"] = number(loop.f_hz[peak]);
-  }
+  amplification_metrics(nominal.grid.f_hz, analysis.s_ddob, analysis.s_baseline, out);
   return out;
 }
 

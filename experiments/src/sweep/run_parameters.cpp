@@ -1,5 +1,6 @@
 #include "sweep/run_parameters.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -15,7 +16,7 @@ enum class ValueKind { number, integer, boolean, text, limits };
 
 struct RunParameter {
   const char* name;
-  const char* config_key;  // the run-config key it overrides (for messages and locations)
+  const char* config_key;  // the run-config key it overrides (for locations); "" for none
   ValueKind kind;
   double min = -std::numeric_limits<double>::infinity();  // inclusive, unless min_exclusive
   double max = std::numeric_limits<double>::infinity();   // inclusive
@@ -42,12 +43,47 @@ std::int64_t whole_number(std::string_view name, const nlohmann::json& v) {
   bad(name, "expected a whole number");
 }
 
-// The plant case axis: the name of a plant the run can use. Only the paper's reconstructed
-// dual-stage plant exists so far; further cases (the IEEJ benchmark, ieej-cases.toml) are added
-// here, mapping their names onto the config's plant selection.
-PlantModel plant_model_named(std::string_view name) {
-  if (name == "paper") return PlantModel::paper;
-  bad("plant", fmt::format("unknown plant case '{}' (known: \"paper\")", name));
+// The plant cases the `plant` parameter names: "paper", the paper's reconstructed dual-stage
+// plant, and the nine cases of the IEEJ benchmark (filters/data/ieej_hdd_benchmark.json, as
+// experiments/configs/ieej-benchmark.toml lists them; ieej-cases.toml sweeps them).
+constexpr std::string_view kPaperCase = "paper";
+constexpr std::string_view kIeejCases[] = {"LT",   "RT",   "HT",   "LT+5", "RT+5",
+                                           "HT+5", "LT-5", "RT-5", "HT-5"};
+
+std::string ieej_case_list() {
+  std::string out;
+  for (const auto c : kIeejCases) out += fmt::format("{}\"{}\"", out.empty() ? "" : ", ", c);
+  return out;
+}
+
+// The plant model a case belongs to; an unknown name is an error naming the parameter.
+PlantModel plant_model_of_case(std::string_view name) {
+  if (name == kPaperCase) return PlantModel::paper;
+  for (const auto c : kIeejCases)
+    if (c == name) return PlantModel::ieej_benchmark;
+  bad("plant", fmt::format("unknown plant case '{}' (known: \"paper\", the IEEJ benchmark's {})",
+                           name, ieej_case_list()));
+}
+
+// A plant case selects a case of the config's plant model, it does not change the model: "paper"
+// needs plant.model = "paper", an IEEJ case plant.model = "ieej_benchmark" and, when the config
+// lists ieej.cases, one of them. The case itself is read by the evaluator (run_evaluator.cpp).
+void check_plant_case(const CaseStudyConfig& c, std::string_view name) {
+  const PlantModel model = plant_model_of_case(name);
+  if (model == PlantModel::paper && c.plant != PlantModel::paper)
+    bad("plant", fmt::format("\"paper\" is the paper's plant, but the run config runs the IEEJ "
+                             "benchmark ({} = \"ieej_benchmark\"); use one of its cases: {}",
+                             c.locate("plant.model"), ieej_case_list()));
+  if (model == PlantModel::ieej_benchmark && c.plant != PlantModel::ieej_benchmark)
+    bad("plant", fmt::format("'{}' is a case of the IEEJ benchmark, but the run config runs the "
+                             "paper's plant ({} = \"paper\"); use \"paper\" or a config with "
+                             "plant.model = \"ieej_benchmark\" (experiments/configs/"
+                             "ieej-benchmark.toml)",
+                             name, c.locate("plant.model")));
+  if (model == PlantModel::ieej_benchmark && !c.ieej.cases.empty() &&
+      std::find(c.ieej.cases.begin(), c.ieej.cases.end(), name) == c.ieej.cases.end())
+    bad("plant", fmt::format("case '{}' is not among the cases of the run config ({})", name,
+                             c.locate("ieej.cases")));
 }
 
 std::vector<MagnitudeLimit> limits_of(const nlohmann::json& v) {
@@ -73,8 +109,9 @@ const std::vector<RunParameter>& run_parameter_table() {
   using J = nlohmann::json;
   constexpr double inf = std::numeric_limits<double>::infinity();
   static const std::vector<RunParameter> table = {
-      {"plant", "plant.model", ValueKind::text, -inf, inf, false,
-       [](C& c, const J& v) { c.plant = plant_model_named(v.get<std::string>()); }},
+      // Checked against the config only: the case is not a config field (run_evaluator.cpp).
+      {"plant", "", ValueKind::text, -inf, inf, false,
+       [](C& c, const J& v) { check_plant_case(c, v.get<std::string>()); }},
       {"m1", "plant.m1", ValueKind::integer, 0, 16, false,
        [](C& c, const J& v) { c.m1 = as_int(v); }},
       {"m2", "plant.m2", ValueKind::integer, 0, 16, false,
@@ -134,10 +171,7 @@ void check_value(const RunParameter& p, const nlohmann::json& value) {
       return;
     case ValueKind::text:
       if (!value.is_string()) bad(p.name, "expected a string");
-      if (p.set != nullptr) {
-        CaseStudyConfig probe;
-        p.set(probe, value);  // names an unknown plant case
-      }
+      plant_model_of_case(value.get<std::string>());  // names an unknown plant case
       return;
     case ValueKind::limits:
       limits_of(value);
@@ -182,9 +216,17 @@ void apply_run_parameters(const nlohmann::json& parameters,
   for (const auto& p : run_parameter_table()) {
     const auto it = parameters.find(p.name);
     if (it == parameters.end() || it->is_null()) continue;
-    p.set(config, *it);
+    const auto w = where.find(p.name);
+    try {
+      p.set(config, *it);
+    } catch (const std::invalid_argument& e) {  // a value that does not fit the config
+      if (w == where.end()) throw;
+      throw std::invalid_argument(
+          fmt::format("{}:{}: {}", w->second.source, w->second.line, e.what()));
+    }
+    if (std::string_view(p.config_key).empty()) continue;
     // Later messages about this key point at the sweep file, not at the config's line.
-    if (const auto w = where.find(p.name); w != where.end())
+    if (w != where.end())
       config.locations[p.config_key] = w->second;
     else
       config.locations.erase(p.config_key);

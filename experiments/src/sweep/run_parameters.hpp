@@ -3,7 +3,10 @@
 // how each maps onto a CaseStudyConfig field. A parameter left null keeps the config's value.
 //
 //   config            "builtin:paper" (the compiled-in paper.toml) or a run config path
-//   plant             plant case (plant.model); only "paper" so far
+//   plant             plant case: "paper" (with a plant.model = "paper" config) or a case of the
+//                     IEEJ benchmark, "LT" ... "HT-5" (with plant.model = "ieej_benchmark", and
+//                     among its ieej.cases when listed): the case the point evaluates. It does
+//                     not change the config; a case of the other model is invalid for it.
 //   m1, m2            delays of the nominal models (plant.m1, plant.m2)
 //   q1_enabled, q1_center_hz, q1_bandwidth_hz, q1_n_k   the VCM DDOB's Q1 ([q1])
 //   q2_enabled, q2_center_hz, q2_bandwidth_hz, q2_n_k   the MA DDOB's Q2 ([q2])
