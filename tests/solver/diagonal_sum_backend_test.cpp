@@ -251,9 +251,12 @@ TEST_CASE("diagonal_sum backend: KKT solves equal the dense K0 solve", "[solver]
       {{4, 1, {}, 0}, Method::none},
       {{6, 2, {3, 3}, 0}, Method::direct},
       {{12, 1, {3}, 2}, Method::direct},
-      {{4, 1, {3, 3, 3, 3}, 3}, Method::direct},
+      {{4, 1, {3, 3, 3, 3}, 3}, Method::low_rank},
       {{5, 0, {4, 3, 3}, 4}, Method::direct},
       {{9, 3, {3, 3, 3, 3}, 0}, Method::direct},
+      // Many cone rows against a small leading block: Z by the QR of its low-rank part.
+      {{3, 1, std::vector<Index>(12, 3), 1}, Method::low_rank},
+      {{5, 2, {4, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3}, 2}, Method::low_rank},
   };
   std::mt19937 rng(20261213);
   for (const Case& c : cases) {

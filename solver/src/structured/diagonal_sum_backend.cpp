@@ -58,6 +58,18 @@ FactorStatus DiagonalSumBackend::factor(const ConeScaling& scaling, const Regula
   }
 }
 
+DiagonalSumBackend::ConeBlockMethod DiagonalSumBackend::choose_cone_block_method(
+    Index cone_rows, Index equality_rows, Index leading) {
+  if (cone_rows == 0) return ConeBlockMethod::none;
+  const double e = static_cast<double>(cone_rows);
+  const double b = static_cast<double>(leading + 1);
+  const double p = static_cast<double>(equality_rows);
+  // Flops of forming and factoring Z, then Z^{-1} U, against those of the QR and its applications.
+  const double direct = 2.0 * e * e * b + e * e * e / 3.0 + 2.0 * e * e * p;
+  const double low_rank = 2.0 * b * b * b + 4.0 * e * b * b + 8.0 * e * b * p;
+  return direct <= low_rank ? ConeBlockMethod::direct : ConeBlockMethod::low_rank;
+}
+
 bool DiagonalSumBackend::factor_with(const ConeScaling& scaling, double dd) {
   const DiagonalSumRows& rows = *rows_;
   const Index L = rows.leading;
@@ -68,35 +80,77 @@ bool DiagonalSumBackend::factor_with(const ConeScaling& scaling, double dd) {
   const Eigen::MatrixXd gamma_cd = gamma * rows.equality.transpose();
   Eigen::MatrixXd s = rows.equality * gamma_cd;
   s.diagonal().array() += dd;
-  const Eigen::MatrixXd kd_t = gamma_cd.bottomRows(border);  // Kd'
+  kd_t_ = gamma_cd.bottomRows(border);  // Kd'
+  gamma_bb_ = gamma.bottomRightCorner(border, border);
 
-  const Eigen::MatrixXd& ae = rows.cone_rows;
-  const Index cone_rows = ae.rows();
-  method_ = ConeBlockMethod::none;
-  if (cone_rows > 0) {
-    // Z = blockdiag(H_k + dd I) + A_E Gamma_bb A_E', factored as it stands. A Woodbury update on
-    // the factor of Gamma_bb would cost O(|E|) instead of O(|E|^3), but it subtracts two nearly
-    // equal terms once the cone scalings H_k are ill-conditioned: it lost all accuracy near the
-    // end of solves (refined residuals 1e-1 at mu 1e-5, qfilter_reduced_random_test).
-    method_ = ConeBlockMethod::direct;
-    const auto gamma_bb = gamma.bottomRightCorner(border, border);
-    coupling_.noalias() = ae * kd_t;  // U
-    Eigen::MatrixXd z = ae * gamma_bb * ae.transpose();
-    for (std::size_t k = 0; k < rows.other_cones.size(); ++k) {
-      Eigen::MatrixXd h = scaling.dense_block(k + 1, ScalingOperator::H);
-      h.diagonal().array() += dd;
-      z.block(cone_block_offsets_[k], cone_block_offsets_[k], h.rows(), h.rows()) += h;
-    }
-    z_factor_.compute(z);
-    if (z_factor_.info() != Eigen::Success) return false;
-    s.noalias() -= coupling_.transpose() * z_factor_.solve(coupling_);
+  method_ = choose_cone_block_method(rows.cone_rows.rows(), rows.equality.rows(), L);
+  if (method_ != ConeBlockMethod::none) {
+    const bool factored = method_ == ConeBlockMethod::direct ? factor_direct(scaling, dd)
+                                                             : factor_low_rank(scaling, dd);
+    if (!factored) return false;
+    coupling_.noalias() = rows.cone_rows * kd_t_;  // U
+    s.noalias() -= coupling_.transpose() * apply_cone_block_inverse(coupling_);
   }
   schur_factor_.compute(s);
   return schur_factor_.info() == Eigen::Success;
 }
 
-Vector DiagonalSumBackend::apply_cone_block_inverse(const Vector& r) const {
-  return z_factor_.solve(r);
+// Z = blockdiag(H_k + dd I) + A_E Gamma_bb A_E', factored as it stands.
+bool DiagonalSumBackend::factor_direct(const ConeScaling& scaling, double dd) {
+  const DiagonalSumRows& rows = *rows_;
+  const Eigen::MatrixXd& ae = rows.cone_rows;
+  Eigen::MatrixXd z = ae * gamma_bb_ * ae.transpose();
+  for (std::size_t k = 0; k < rows.other_cones.size(); ++k) {
+    Eigen::MatrixXd h = scaling.dense_block(k + 1, ScalingOperator::H);
+    h.diagonal().array() += dd;
+    z.block(cone_block_offsets_[k], cone_block_offsets_[k], h.rows(), h.rows()) += h;
+  }
+  z_factor_.compute(z);
+  return z_factor_.info() == Eigen::Success;
+}
+
+// Ld_k Ld_k' = H_k + dd I per cone, F F' = Gamma_bb, Q R = Ld^{-1} A_E F, and I + R R'.
+bool DiagonalSumBackend::factor_low_rank(const ConeScaling& scaling, double dd) {
+  const DiagonalSumRows& rows = *rows_;
+  const Eigen::LLT<Eigen::MatrixXd> gamma_factor(gamma_bb_);
+  if (gamma_factor.info() != Eigen::Success) return false;
+  Eigen::MatrixXd y = rows.cone_rows * gamma_factor.matrixL();  // A_E F
+  d_factors_.resize(rows.other_cones.size());
+  for (std::size_t k = 0; k < rows.other_cones.size(); ++k) {
+    Eigen::MatrixXd h = scaling.dense_block(k + 1, ScalingOperator::H);
+    h.diagonal().array() += dd;
+    const Eigen::LLT<Eigen::MatrixXd> llt(h);
+    if (llt.info() != Eigen::Success) return false;
+    d_factors_[k] = llt.matrixL();
+    const Index o = cone_block_offsets_[k], size = h.rows();
+    d_factors_[k].triangularView<Eigen::Lower>().solveInPlace(y.middleRows(o, size));
+  }
+  low_rank_qr_.compute(y);
+  const Index rank = std::min(y.rows(), y.cols());
+  const Eigen::MatrixXd r = low_rank_qr_.matrixQR().topRows(rank).triangularView<Eigen::Upper>();
+  Eigen::MatrixXd inner = Eigen::MatrixXd::Identity(rank, rank);
+  inner.noalias() += r * r.transpose();
+  inner_factor_.compute(inner);
+  return inner_factor_.info() == Eigen::Success;
+}
+
+Eigen::MatrixXd DiagonalSumBackend::apply_cone_block_inverse(const Eigen::MatrixXd& x) const {
+  if (method_ == ConeBlockMethod::direct) return z_factor_.solve(x);
+  // Z^{-1} = Ld^{-T} Q blockdiag((I + R R')^{-1}, I) Q' Ld^{-1}.
+  Eigen::MatrixXd t = x;
+  for (std::size_t k = 0; k < d_factors_.size(); ++k) {
+    const Index o = cone_block_offsets_[k], size = d_factors_[k].rows();
+    d_factors_[k].triangularView<Eigen::Lower>().solveInPlace(t.middleRows(o, size));
+  }
+  t.applyOnTheLeft(low_rank_qr_.householderQ().adjoint());
+  const Index rank = inner_factor_.rows();
+  t.topRows(rank) = inner_factor_.solve(t.topRows(rank));
+  t.applyOnTheLeft(low_rank_qr_.householderQ());
+  for (std::size_t k = 0; k < d_factors_.size(); ++k) {
+    const Index o = cone_block_offsets_[k], size = d_factors_[k].rows();
+    d_factors_[k].transpose().triangularView<Eigen::Upper>().solveInPlace(t.middleRows(o, size));
+  }
+  return t;
 }
 
 void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx,

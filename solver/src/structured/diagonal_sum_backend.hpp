@@ -8,16 +8,24 @@
 //     (B~ H_X B~' + blockdiag(dd I, H_E + dd I)) w = B~ (H_X rx~ - rz_X) - (ry, rz_E),
 // with B~ = [A; G_E] diag(d)^{-1}; B~ H_X B~' = C Gamma C' for the rows' basis coordinates C and
 // the Gram matrix Gamma (diagonal_sum_gram.hpp). The E rows touch the border space only, so
-// their block Z = H_E + dd I + A_E Gamma_bb A_E' is block diagonal plus a term of rank <= L + 1;
-// it is factored by a dense Cholesky (|E|^3 / 3 flops: 768 rows for 256 magnitude bounds cost
-// about as much as the PSD work at n_k = 128). The equality block S = M_DD + dd I - U' Z^{-1} U
-// (U = A_E Kd') is factored by a dense Cholesky. Then
-//     dz_X = B~'w - rx~,   dx = -(rz_X + H_X dz_X) ./ d.
+// their block Z = H_E + dd I + A_E Gamma_bb A_E' is block diagonal plus a term of rank <= L + 1.
+// It is eliminated (ConeBlockMethod) by
+//   direct     a dense Cholesky of Z: about |E|^2 (2 L + |E| / 3) flops, cheapest for few rows;
+//   low_rank   with D = blockdiag(H_k + dd I) = Ld Ld' (3 x 3 blocks), Gamma_bb = F F' and a
+//              Householder QR  Ld^{-1} A_E F = Q [R; 0]:
+//                  Z = Ld Q blockdiag(I + R R', I) Q' Ld',
+//              so Z^{-1} costs O(|E| L) per column and its factorisation O(|E| L^2): linear in
+//              the number of magnitude bounds. Q is orthogonal, so nothing is subtracted (the
+//              Woodbury form D^{-1} - D^{-1} Y (I + Y'D^{-1}Y)^{-1} Y'D^{-1} lost all accuracy
+//              once the H_k grew ill-conditioned near the solution).
+// Then S = M_DD + dd I - U' Z^{-1} U (U = A_E Kd') is factored by a dense Cholesky.
+// Then dz_X = B~'w - rx~,  dx = -(rz_X + H_X dz_X) ./ d.
 // The PSD rows are solved exactly (no regularisation); the engine refines against K0.
 #include <optional>
 #include <vector>
 
 #include <Eigen/Cholesky>
+#include <Eigen/QR>
 
 #include "qshape/solver/kkt_backend.hpp"
 #include "structured/diagonal_sum_gram.hpp"
@@ -34,13 +42,19 @@ class DiagonalSumBackend final : public KktBackend {
              Vector& dz) override;
   Regularization used_regularization() const override { return used_; }
 
-  // Which factorisation of the cone block Z the last factor() used.
-  enum class ConeBlockMethod { none, direct };
+  // Which elimination of the cone block Z the last factor() used (see above).
+  enum class ConeBlockMethod { none, direct, low_rank };
+  // The cheaper method for |E| cone rows, p equality rows and a leading block of order L.
+  static ConeBlockMethod choose_cone_block_method(Index cone_rows, Index equality_rows,
+                                                  Index leading);
   ConeBlockMethod cone_block_method() const { return method_; }
 
  private:
   bool factor_with(const ConeScaling& scaling, double dual_regularization);
-  Vector apply_cone_block_inverse(const Vector& r) const;
+  bool factor_direct(const ConeScaling& scaling, double dd);
+  bool factor_low_rank(const ConeScaling& scaling, double dd);
+  // Z^{-1} X for |E| x c blocks X, by the last factorisation.
+  Eigen::MatrixXd apply_cone_block_inverse(const Eigen::MatrixXd& x) const;
 
   std::optional<DiagonalSumRows> rows_;
   std::optional<DiagonalSumGram> gram_;
@@ -50,6 +64,11 @@ class DiagonalSumBackend final : public KktBackend {
   std::vector<Index> cone_block_offsets_;
   Eigen::MatrixXd coupling_;  // U = A_E Kd', |E| x p
   Eigen::LLT<Eigen::MatrixXd> schur_factor_;
+  Eigen::MatrixXd kd_t_, gamma_bb_;  // Kd' and Gamma_bb of the last factorisation
+  // low_rank: the Cholesky factors Ld_k, the QR of Ld^{-1} A_E F and the factor of I + R R'.
+  std::vector<Eigen::MatrixXd> d_factors_;
+  Eigen::HouseholderQR<Eigen::MatrixXd> low_rank_qr_;
+  Eigen::LLT<Eigen::MatrixXd> inner_factor_;
   Regularization used_;
 };
 
