@@ -9,7 +9,9 @@
 //                         (build_qfilter_sdpa_problem: the file of `qshape qfilter --export-sdpa`)
 //   csdp_reduced, sdpa_reduced   the same on the reduced form's SDPA dual file
 // and once, before the sweep, the closed-form SISO designs (their order is fixed by the method):
-//   closed_causal_unique/nk:1, closed_chen_tomizuka/nk:1, closed_binomial/order:N.
+//   closed_causal_unique/nk:1, closed_chen_tomizuka/nk:1, closed_binomial/order:N;
+// and after it, the structured method with p magnitude bounds (--bounds, at --bounds_nk):
+//   structured_bounds/nk:N/p:P.
 //
 // Time (the benchmark's manual time): CPU seconds of the solve. In process: thread CPU time of
 // building the conic problem + solver::solve, the steps of design_optimal_qfilter without the
@@ -116,6 +118,9 @@ struct SweepOptions {
   int binomial_numerator_order = 1;
   double binomial_cutoff_hz = 1000.0;
   bool closed_forms = true;
+  // The magnitude-bound sweep (register_bounds_sweep); empty bounds_values skips it.
+  int bounds_nk = 128;
+  std::vector<int> bounds_values{2, 16, 64, 256};
 };
 
 // |Q| in dB at DC and at Nyquist.
@@ -174,8 +179,9 @@ OptimalSolve solve_optimal(OptimalMethod method, const qf::QFilterSpec& spec,
   return run;
 }
 
-void bench_optimal(benchmark::State& state, OptimalMethod method, int nk, SweepOptions options) {
-  const qf::QFilterSpec spec = PaperConfiguration{}.spec(nk);
+void bench_optimal(benchmark::State& state, OptimalMethod method, qf::QFilterSpec spec,
+                   SweepOptions options) {
+  const int nk = spec.fir_order;
   OptimalSolve run;
   for (auto _ : state) {
     const auto wall_start = std::chrono::steady_clock::now();
@@ -340,8 +346,8 @@ void register_sweep(const SweepOptions& options) {
          {OptimalMethod::structured, OptimalMethod::generic_p, OptimalMethod::generic_reduced}) {
       const std::string name(to_string(method));
       if (!wanted(name)) continue;
-      configure(benchmark::RegisterBenchmark((name + suffix).c_str(), bench_optimal, method, nk,
-                                             options));
+      configure(benchmark::RegisterBenchmark((name + suffix).c_str(), bench_optimal, method,
+                                             PaperConfiguration{}.spec(nk), options));
     }
     for (const SdpaFileForm form : {SdpaFileForm::p_form, SdpaFileForm::reduced}) {
       for (const ExternalSdpSolver solver : {ExternalSdpSolver::csdp, ExternalSdpSolver::sdpa}) {
@@ -352,6 +358,29 @@ void register_sweep(const SweepOptions& options) {
                                                form, nk, options));
       }
     }
+  }
+}
+
+// The cost in the number p of magnitude bounds (issue 5: linear in p): the structured method at
+// n_k = bounds_nk with the paper's two -50 dB bounds and p - 2 more of -30 dB spread evenly over
+// 3 to 13 kHz (the MA band, where |Q| must stay small).
+qf::QFilterSpec spec_with_bounds(int nk, int bounds) {
+  qf::QFilterSpec spec = PaperConfiguration{}.spec(nk);
+  const int extra = bounds - static_cast<int>(spec.constraints.size());
+  for (int i = 0; i < extra; ++i)
+    spec.constraints.push_back({3000.0 + (13000.0 - 3000.0) * i / std::max(1, extra - 1), -30.0});
+  spec.validate();
+  return spec;
+}
+
+void register_bounds_sweep(const SweepOptions& options) {
+  for (const int bounds : options.bounds_values) {
+    configure(
+        benchmark::RegisterBenchmark(("structured_bounds/nk:" + std::to_string(options.bounds_nk) +
+                                      "/p:" + std::to_string(bounds))
+                                         .c_str(),
+                                     bench_optimal, OptimalMethod::structured,
+                                     spec_with_bounds(options.bounds_nk, bounds), options));
   }
 }
 
@@ -397,6 +426,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--closed_forms", options.closed_forms, "Time the closed-form designs (0/1)")
       ->capture_default_str();
+  app.add_option("--bounds_nk", options.bounds_nk, "n_k of the magnitude-bound sweep")
+      ->capture_default_str();
+  app.add_option("--bounds", options.bounds_values,
+                 "Comma-separated numbers of magnitude bounds p (>= 2; '' skips the bound sweep)")
+      ->delimiter(',');
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -415,6 +449,7 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(count, bench_args.data())) return 2;
   try {
     register_sweep(options);
+    register_bounds_sweep(options);
   } catch (const std::invalid_argument& e) {
     std::cerr << "qfilter_nk_bench: " << e.what() << "\n";
     return 2;

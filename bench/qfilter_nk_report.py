@@ -47,10 +47,13 @@ def parse_rows(path):
         parts = b["name"].split("/")
         method = parts[0]
         order = None
+        bounds = None
         for p in parts[1:]:
             if p.startswith("nk:") or p.startswith("order:"):
                 order = int(p.split(":")[1])
-        row = {"method": method, "nk": order, "status": b.get("label", ""),
+            if p.startswith("p:"):
+                bounds = int(p.split(":")[1])
+        row = {"method": method, "nk": order, "bounds": bounds, "status": b.get("label", ""),
                "error": b.get("error_message", "") if b.get("error_occurred") else ""}
         row["time_s"] = (None if row["error"] else
                          b["real_time"] * UNIT_SECONDS[b.get("time_unit", "ns")])
@@ -62,7 +65,7 @@ def parse_rows(path):
 
 
 def write_csv(rows, path):
-    fields = ["method", "nk", "time_s", "status", "error"] + COUNTERS
+    fields = ["method", "nk", "bounds", "time_s", "status", "error"] + COUNTERS
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()
@@ -204,7 +207,41 @@ def markdown(rows, machine, load):
     ratio = sd / st if st and sd else None
     out.append("- >= 1000x vs SDPA on the P form at n_k = 96: "
                + (f"{ratio:.3g}x, {verdict(ratio >= 1000)}" if ratio else "not measured"))
+    out.extend(bounds_section(rows))
     return "\n".join(out) + "\n"
+
+
+def bounds_section(rows):
+    """The structured method against the number p of magnitude bounds (structured_bounds rows)."""
+    rows = sorted((r for r in rows if r["method"] == "structured_bounds" and r["bounds"]),
+                  key=lambda r: r["bounds"])
+    if not rows:
+        return []
+    out = ["", f"Magnitude bounds (structured, n_k = {rows[0]['nk']}):", "",
+           "| p | time | iters | s/iter | status |", "|---:|---:|---:|---:|---|"]
+    for r in rows:
+        per = r.get("time_per_iteration_s")
+        out.append(f"| {r['bounds']} | {fmt_time(r['time_s'])} | {r.get('ipm_iterations') or '-'} "
+                   f"| {fmt_time(per)} | {r['status']} |")
+    # Per-iteration time = a + b p: linear growth shows as a straight line (issue 5).
+    pts = [(r["bounds"], r["time_per_iteration_s"]) for r in rows
+           if r.get("time_per_iteration_s") and not r["error"]]
+    if len(pts) >= 2:
+        n = len(pts)
+        mx = sum(p for p, _ in pts) / n
+        my = sum(t for _, t in pts) / n
+        sxx = sum((p - mx) ** 2 for p, _ in pts)
+        slope = sum((p - mx) * (t - my) for p, t in pts) / sxx if sxx > 0 else 0.0
+        out.append("")
+        out.append(f"Least-squares fit of the time per iteration: {fmt_time(my - slope * mx)} "
+                   f"+ {fmt_time(slope)} per bound.")
+    t256 = next((r["time_s"] for r in rows
+                 if r["bounds"] == 256 and r["nk"] == 128 and r.get("solved") == 1), None)
+    out.append("")
+    out.append("- p = 256 at n_k = 128 <= 100 ms: "
+               + ("not measured" if t256 is None else
+                  f"{fmt_time(t256)}, {'met' if t256 <= 0.100 else 'NOT met'}"))
+    return out
 
 
 def write_plot(rows, prefix, title):
