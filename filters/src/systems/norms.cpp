@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -13,6 +14,7 @@
 #include <Eigen/LU>
 
 #include "systems/balance.hpp"
+#include "systems/chebyshev_crossings.hpp"
 #include "systems/schur_resolvent.hpp"
 
 namespace qshape::filters {
@@ -85,13 +87,15 @@ std::optional<std::vector<double>> crossing_angles(const BalancedModel& m, doubl
   return angles;
 }
 
-// Running maximum of sigma_max over the evaluated frequencies.
+// Running maximum of sigma_max over the evaluated frequencies; `sigma` maps w to
+// sigma_max(G(e^jw)).
+template <class Sigma>
 struct PeakTracker {
-  const detail::SchurResolvent& g;
+  const Sigma& sigma;
   double value = -1.0;
   double frequency = 0.0;
   double evaluate(double w) {
-    const double s = g.max_singular_value(w);
+    const double s = sigma(w);
     if (s > value) {
       value = s;
       frequency = w;
@@ -101,7 +105,8 @@ struct PeakTracker {
 };
 
 // Golden-section search for a local maximum of sigma_max on [lo, hi] (keeps the best point).
-void refine_peak(PeakTracker& peak, double lo, double hi) {
+template <class Sigma>
+void refine_peak(PeakTracker<Sigma>& peak, double lo, double hi) {
   const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
   double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
   double f1 = peak.evaluate(x1), f2 = peak.evaluate(x2);
@@ -122,28 +127,29 @@ void refine_peak(PeakTracker& peak, double lo, double hi) {
   }
 }
 
-}  // namespace
+// What the level-set iteration needs to know about the model besides sigma and the crossings.
+struct LevelSetModel {
+  Eigen::Index order = 0;           // McMillan degree bound n (sizes the initial grid)
+  std::vector<double> pole_angles;  // |arg p| of the poles, starting points of the peak search
+  double feedthrough_norm = 0.0;    // sigma_max(G(infinity)) = sigma_max(D), a lower bound
+  double sample_time = 1.0;
+  int crossing_retries = 0;  // levels nudged upward after a failed crossing computation
+};
 
-void HinfOptions::validate() const {
-  if (!std::isfinite(relative_tolerance) || relative_tolerance <= 0.0 || relative_tolerance > 0.1) {
-    throw std::invalid_argument("relative_tolerance: must lie in (0, 0.1]");
-  }
-  if (max_iterations < 1) throw std::invalid_argument("max_iterations: must be >= 1");
-  if (!std::isfinite(stability_margin) || stability_margin < 0.0 || stability_margin >= 1.0) {
-    throw std::invalid_argument("stability_margin: must lie in [0, 1)");
-  }
-}
-
-HinfResult hinf_norm(const StateSpace& sys, const HinfOptions& options) {
-  options.validate();
-  require_stable(sys, options.stability_margin, "H-infinity");
-  const detail::SchurResolvent g(sys);
-  PeakTracker peak{g};
+// The level-set iteration of Boyd-Balakrishnan / Bruinsma-Steinbuch with pluggable parts:
+// `sigma(w)` evaluates sigma_max(G(e^{jw})) and `crossings(gamma)` returns candidate angles in
+// [0, pi] containing every w with sigma_max = gamma (spurious extras allowed), or nullopt when
+// its eigenvalue computation failed. Returns nullopt when the crossings still fail after
+// `crossing_retries` nudges of the level.
+template <class Sigma, class Crossings>
+std::optional<HinfResult> level_set_hinf(const Sigma& sigma, const Crossings& crossings,
+                                         const LevelSetModel& model, const HinfOptions& options) {
+  PeakTracker<Sigma> peak{sigma};
   HinfResult result;
   const auto finish = [&](double upper, NormStatus status, int iterations) {
     result.value = peak.value;
     result.peak_frequency = peak.frequency;
-    result.peak_frequency_hz = peak.frequency / (2.0 * pi * sys.sample_time());
+    result.peak_frequency_hz = peak.frequency / (2.0 * pi * model.sample_time);
     result.upper_bound = upper;
     result.status = status;
     result.iterations = iterations;
@@ -151,11 +157,10 @@ HinfResult hinf_norm(const StateSpace& sys, const HinfOptions& options) {
   };
 
   // Starting points: DC, Nyquist, the pole angles (resonance peaks) and a uniform grid.
-  const Eigen::Index n = sys.states();
+  const Eigen::Index n = model.order;
   peak.evaluate(0.0);
   peak.evaluate(pi);
-  const Eigen::VectorXcd poles = sys.poles();
-  for (Eigen::Index k = 0; k < poles.size(); ++k) peak.evaluate(std::abs(std::arg(poles[k])));
+  for (const double angle : model.pole_angles) peak.evaluate(angle);
   const Eigen::Index grid = std::max<Eigen::Index>(64, 4 * n);
   for (Eigen::Index k = 1; k < grid; ++k) peak.evaluate(pi * static_cast<double>(k) / grid);
   if (n == 0) return finish(peak.value, NormStatus::converged, 0);
@@ -166,22 +171,20 @@ HinfResult hinf_norm(const StateSpace& sys, const HinfOptions& options) {
   const double w0 = peak.frequency;
   refine_peak(peak, std::max(0.0, w0 - pi / grid), std::min(pi, w0 + pi / grid));
 
-  // By the maximum modulus principle ||G||_inf >= sigma_max(D) for a stable model; the level must
-  // stay above sigma_max(D) for R = gamma^2 I - D^T D to be invertible.
-  const double d_norm = sys.d().size() == 0 ? 0.0 : sys.d().operatorNorm();
-  const BalancedModel model = balanced(sys);
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
-    double level = std::max(peak.value, d_norm) * (1.0 + 2.0 * options.relative_tolerance);
-    // A QZ failure is a property of one pencil, not of the model: a level a hair higher (still a
-    // valid upper bound once certified) gives a different pencil.
-    std::optional<std::vector<double>> crossings = crossing_angles(model, level);
-    for (int nudge = 1; !crossings && nudge <= 4; ++nudge) {
+    // By the maximum modulus principle ||G||_inf >= sigma_max(D) for a stable model; the level
+    // stays above it (for the state-space pencil, R = gamma^2 I - D^T D must be invertible).
+    double level =
+        std::max(peak.value, model.feedthrough_norm) * (1.0 + 2.0 * options.relative_tolerance);
+    // A failed eigenvalue computation is a property of one pencil (or polynomial), not of the
+    // model: a level a hair higher (still a valid upper bound once certified) gives another one.
+    std::optional<std::vector<double>> found = crossings(level);
+    for (int nudge = 1; !found && nudge <= model.crossing_retries; ++nudge) {
       level *= 1.0 + 1e-3 * options.relative_tolerance;
-      crossings = crossing_angles(model, level);
+      found = crossings(level);
     }
-    if (!crossings)
-      throw std::runtime_error("hinf_norm: QZ iteration on the level-set pencil did not converge");
-    std::vector<double> points = std::move(*crossings);
+    if (!found) return std::nullopt;
+    std::vector<double> points = std::move(*found);
     points.push_back(0.0);
     points.push_back(pi);
     std::sort(points.begin(), points.end());
@@ -203,8 +206,66 @@ HinfResult hinf_norm(const StateSpace& sys, const HinfOptions& options) {
                 options.max_iterations);
 }
 
+}  // namespace
+
+void HinfOptions::validate() const {
+  if (!std::isfinite(relative_tolerance) || relative_tolerance <= 0.0 || relative_tolerance > 0.1) {
+    throw std::invalid_argument("relative_tolerance: must lie in (0, 0.1]");
+  }
+  if (max_iterations < 1) throw std::invalid_argument("max_iterations: must be >= 1");
+  if (!std::isfinite(stability_margin) || stability_margin < 0.0 || stability_margin >= 1.0) {
+    throw std::invalid_argument("stability_margin: must lie in [0, 1)");
+  }
+}
+
+HinfResult hinf_norm(const StateSpace& sys, const HinfOptions& options) {
+  options.validate();
+  require_stable(sys, options.stability_margin, "H-infinity");
+  const detail::SchurResolvent g(sys);
+  const auto sigma = [&g](double w) { return g.max_singular_value(w); };
+  const BalancedModel balanced_model = balanced(sys);
+  const auto crossings = [&balanced_model](double gamma) {
+    return crossing_angles(balanced_model, gamma);
+  };
+  LevelSetModel model;
+  model.order = sys.states();
+  const Eigen::VectorXcd poles = sys.poles();
+  for (Eigen::Index k = 0; k < poles.size(); ++k) {
+    model.pole_angles.push_back(std::abs(std::arg(poles[k])));
+  }
+  model.feedthrough_norm = sys.d().size() == 0 ? 0.0 : sys.d().operatorNorm();
+  model.sample_time = sys.sample_time();
+  model.crossing_retries = 4;
+  const std::optional<HinfResult> result = level_set_hinf(sigma, crossings, model, options);
+  if (!result)
+    throw std::runtime_error("hinf_norm: QZ iteration on the level-set pencil did not converge");
+  return *result;
+}
+
+// SISO route: sigma = |N(e^{-jw})| / |D(e^{-jw})| by Horner (O(n) per point) and the crossings
+// as real roots of a Chebyshev series (an n x n eigenproblem, chebyshev_crossings.hpp) instead of
+// the Schur resolvent and the 2n x 2n QZ of the state-space route, to which it falls back when
+// the colleague matrix's QR iteration does not converge.
 HinfResult hinf_norm(const TransferFunction& h, const HinfOptions& options) {
-  return hinf_norm(to_state_space(h), options);
+  options.validate();
+  const std::vector<std::complex<double>> poles = h.poles();
+  for (const std::complex<double>& p : poles) {
+    if (!(std::abs(p) < 1.0 - options.stability_margin)) {
+      throw std::invalid_argument(
+          "sys: H-infinity norm requires a stable model (poles of h inside |z| < 1)");
+    }
+  }
+  const auto sigma = [&h](double w) { return std::abs(h.evaluate(w)); };
+  const detail::ChebyshevCrossings chebyshev(h);
+  const auto crossings = [&chebyshev](double gamma) { return chebyshev.angles(gamma); };
+  LevelSetModel model;
+  model.order = std::max(h.numerator().degree(), h.denominator().degree());
+  for (const std::complex<double>& p : poles) model.pole_angles.push_back(std::abs(std::arg(p)));
+  model.feedthrough_norm = std::abs(h.numerator()[0] / h.denominator()[0]);
+  model.sample_time = h.sample_time();
+  const std::optional<HinfResult> result = level_set_hinf(sigma, crossings, model, options);
+  if (!result) return hinf_norm(to_state_space(h), options);
+  return *result;
 }
 
 Eigen::MatrixXd discrete_lyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q) {

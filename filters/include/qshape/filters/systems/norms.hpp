@@ -32,6 +32,10 @@ struct HinfResult {
 // certifies that no peak above the reported upper bound is missed. Throws std::invalid_argument
 // ("sys": "unstable") for an unstable model.
 HinfResult hinf_norm(const StateSpace& sys, const HinfOptions& options = {});
+// The same iteration for SISO H = N/D, with the crossings as the real roots in x = cos w of the
+// Chebyshev series |N|^2 - gamma^2 |D|^2 (an n x n colleague-matrix eigenproblem instead of the
+// 2n x 2n QZ; ~20x faster for n ~ 32) and |H| evaluated directly from N and D. Falls back to the
+// state-space route if that eigenproblem fails to converge.
 HinfResult hinf_norm(const TransferFunction& h, const HinfOptions& options = {});
 
 // sqrt(trace(C P C^T + D D^T)) with the discrete Lyapunov solution P = A P A^T + B B^T (solved by
