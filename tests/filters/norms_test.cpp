@@ -41,6 +41,19 @@ TEST_CASE("H-infinity norm matches the dense-grid + refinement reference to 1e-8
     CHECK(r.upper_bound <= r.value * (1.0 + 3e-10));
     CHECK(r.peak_frequency_hz ==
           Approx(r.peak_frequency / (2.0 * std::numbers::pi * sys.sample_time())));
+    if (entry.at("kind") != "tf") continue;
+    // The SISO route (Chebyshev crossings, direct evaluation of N/D) on the same model.
+    const TransferFunction h(ref::to_std_vector(entry.at("num")),
+                             ref::to_std_vector(entry.at("den")),
+                             entry.at("sample_time").get<double>());
+    const HinfResult t = hinf_norm(h);
+    const double tf_error = std::abs(t.value - expected) / expected;
+    INFO("transfer-function route: hinf " << t.value << " (rel error " << tf_error << "), upper "
+                                          << t.upper_bound);
+    CHECK(t.status == NormStatus::converged);
+    CHECK(tf_error <= 1e-8);
+    CHECK(t.upper_bound >= expected * (1.0 - 1e-12));
+    CHECK(t.upper_bound <= t.value * (1.0 + 3e-10));
   }
 }
 
