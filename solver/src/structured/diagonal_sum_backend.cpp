@@ -85,9 +85,11 @@ bool DiagonalSumBackend::factor_with(const ConeScaling& scaling, double dd) {
 
   method_ = choose_cone_block_method(rows.cone_rows.rows(), rows.equality.rows(), L);
   if (method_ != ConeBlockMethod::none) {
-    const bool factored = method_ == ConeBlockMethod::direct ? factor_direct(scaling, dd)
-                                                             : factor_low_rank(scaling, dd);
-    if (!factored) return false;
+    // A Gamma_bb or H_k + dd I that Cholesky rejects leaves the low-rank form; Z itself may
+    // still factor.
+    if (method_ == ConeBlockMethod::low_rank && !factor_low_rank(scaling, dd))
+      method_ = ConeBlockMethod::direct;
+    if (method_ == ConeBlockMethod::direct && !factor_direct(scaling, dd)) return false;
     coupling_.noalias() = rows.cone_rows * kd_t_;  // U
     s.noalias() -= coupling_.transpose() * apply_cone_block_inverse(coupling_);
   }
