@@ -81,7 +81,7 @@ class PsdCone final : public Cone {
 
   // NT scaling: S = Ls Ls', Z = Lz Lz', and the singular values l (right vectors V) of
   // P = Lz'Ls; then
-  //   R = Ls V diag(l)^{-1/2},  R^{-1} = diag(l)^{1/2} V' Ls^{-1},
+  //   R = Ls V diag(l)^{-1/2},  R^{-1} = diag(l)^{-1/2} U' Lz'  (U the left vectors),
   // so that R'ZR = R^{-1} S R^{-T} = diag(l) and lambda = svec(diag(l)) (CVXOPT, sec. 4.3).
   // l^2 and V come from the symmetric eigenproblem of P'P = Ls' Z Ls (as in SDPT3), about four
   // times cheaper than an SVD of P. Its eigenvalues carry absolute errors ~ n eps l_max^2, so
@@ -96,23 +96,27 @@ class PsdCone final : public Cone {
     Matrix product(n_, n_);
     product.noalias() = lz.transpose().triangularView<Eigen::Upper>() * ls;
     Vector l;
-    Matrix v;
-    if (!singular_pairs_by_eigenproblem(product, l, v)) {
-      Eigen::BDCSVD<Matrix> svd(product, Eigen::ComputeFullV);
+    Matrix u, v;
+    if (singular_pairs_by_eigenproblem(product, l, v)) {
+      u.noalias() = product * v;  // P V = U diag(l); accurate while l is not too spread
+      u *= l.cwiseInverse().asDiagonal();
+    } else {
+      Eigen::BDCSVD<Matrix> svd(product, Eigen::ComputeFullU | Eigen::ComputeFullV);
       l = svd.singularValues();
+      u = svd.matrixU();
       v = svd.matrixV();
     }
     if (!(l.minCoeff() > 0.0) || !l.allFinite()) return false;
-    const Vector l_sqrt = l.cwiseSqrt();
+    const Vector l_inv_sqrt = l.cwiseSqrt().cwiseInverse();
     PsdScaling w;
     w.R.noalias() = ls.triangularView<Eigen::Lower>() * v;
-    w.R *= l_sqrt.cwiseInverse().asDiagonal();
-    // R^{-1} = (Ls^{-T} V diag(l)^{1/2})'.
-    Matrix r_inv_t = v * l_sqrt.asDiagonal();
-    ls.transpose().triangularView<Eigen::Upper>().solveInPlace(r_inv_t);
-    w.R_inv = r_inv_t.transpose();
-    w.V = gram_of_columns(w.R);          // R R'
-    w.V_inv = gram_of_columns(r_inv_t);  // R^{-T} R^{-1}
+    w.R *= l_inv_sqrt.asDiagonal();
+    // R^{-1} from U and Lz' (products only): inverting Ls instead would cost the accuracy of
+    // its condition number once S is nearly singular.
+    w.R_inv.noalias() = u.transpose() * lz.transpose().triangularView<Eigen::Upper>();
+    w.R_inv = l_inv_sqrt.asDiagonal() * w.R_inv;
+    w.V = gram_of_columns(w.R);                              // R R'
+    w.V_inv = gram_of_columns(Matrix(w.R_inv.transpose()));  // R^{-T} R^{-1}
     lambda = svec(Matrix(l.asDiagonal()));
     block = std::move(w);
     return true;
@@ -147,7 +151,7 @@ class PsdCone final : public Cone {
 
   // With V = L L' (Cholesky), V + alpha dV >= 0 <=> I + alpha L^{-1} dV L^{-T} >= 0, so
   // alpha* = -1 / lambda_min(L^{-1} dV L^{-T}) when that eigenvalue is negative.
-  // A diagonal V (the NT lambda) needs no factorisation: L = diag(v)^{1/2}.
+  // A diagonal V needs no factorisation: L = diag(v)^{1/2}.
   double max_step(ConstVectorRef v, ConstVectorRef dv) const override {
     if (is_diagonal_svec(v, n_)) {
       const Vector d = diagonal_of_svec(v, n_);

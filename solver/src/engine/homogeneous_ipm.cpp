@@ -87,7 +87,6 @@ class HomogeneousIpm {
   void solve_direction(double eta, const Vector& ds_rhs, double dkappa_rhs, Direction& d);
   void scale_direction(Direction& d) const;
   double max_step(const Direction& d) const;
-  double max_step_scaled(const Direction& d) const;
   void take_step(const Direction& d, double alpha);
   bool predictor_corrector(double mu, Direction& combined, double& sigma);
   bool switch_to_dense_backend(int iteration);
@@ -214,7 +213,7 @@ void HomogeneousIpm::solve_direction(double eta, const Vector& ds_rhs, double dk
   d.ds = -eta * res_.rz - P.G * d.dx + d.dtau * P.h;
 }
 
-// W dz and W^{-T} ds: only the predictor needs them (its step length and Mehrotra's term).
+// W dz and W^{-T} ds: only the predictor needs them (Mehrotra's second-order term).
 void HomogeneousIpm::scale_direction(Direction& d) const {
   const Index m = scaled_.num_cone_rows();
   d.dz_scaled.resize(m);
@@ -226,17 +225,6 @@ void HomogeneousIpm::scale_direction(Direction& d) const {
 // Largest alpha keeping s, z in K and tau, kappa >= 0 (exact per cone, see cones/).
 double HomogeneousIpm::max_step(const Direction& d) const {
   double alpha = std::min(cones_.max_step(it_.s, d.ds), cones_.max_step(it_.z, d.dz));
-  if (d.dtau < 0.0) alpha = std::min(alpha, -it_.tau / d.dtau);
-  if (d.dkappa < 0.0) alpha = std::min(alpha, -it_.kappa / d.dkappa);
-  return alpha;
-}
-
-// The same step length from the scaled direction: W^{-T} and W map K onto itself, so
-// s + alpha ds in K <=> lambda + alpha W^{-T}ds in K (and z alike). lambda is diagonal in every
-// PSD block, which spares the Cholesky factorisations and triangular solves of max_step.
-double HomogeneousIpm::max_step_scaled(const Direction& d) const {
-  double alpha =
-      std::min(cones_.max_step(lambda_, d.ds_scaled), cones_.max_step(lambda_, d.dz_scaled));
   if (d.dtau < 0.0) alpha = std::min(alpha, -it_.tau / d.dtau);
   if (d.dkappa < 0.0) alpha = std::min(alpha, -it_.kappa / d.dkappa);
   return alpha;
@@ -266,7 +254,7 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
   Direction affine;
   solve_direction(1.0, -lambda_sq, -it_.tau * it_.kappa, affine);
   scale_direction(affine);
-  const double alpha_affine = std::min(1.0, max_step_scaled(affine));
+  const double alpha_affine = std::min(1.0, max_step(affine));
 
   // 4. Centring sigma = (1 - alpha_aff)^3 (Mehrotra's heuristic).
   sigma = std::pow(1.0 - alpha_affine, 3);
