@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "scratch_files.hpp"
 #include "sweep/point_evaluator.hpp"
 #include "sweep/sweep_output.hpp"
 #include "sweep/sweep_runner.hpp"
@@ -19,20 +20,12 @@
 
 using namespace qshape::experiments;
 using nlohmann::json;
+using qshape::sweep_test::read_text;
 
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("qshape-sweeprun-" + std::to_string(::getpid()) + "-" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
+  return qshape::sweep_test::fresh_scratch_dir("sweeprun", name);
 }
 
 // A short run (8192 analysed samples, a 300-point grid, no figures and no Fig. 6 designs, which

@@ -15,6 +15,7 @@
 
 #include "case_study/ieej_case_study.hpp"
 #include "config/case_study_config.hpp"
+#include "scratch_files.hpp"
 #include "sweep/point_evaluator.hpp"
 #include "sweep/sweep_output.hpp"
 #include "sweep/sweep_runner.hpp"
@@ -22,20 +23,12 @@
 
 using namespace qshape::experiments;
 using nlohmann::json;
+using qshape::sweep_test::read_text;
 
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("qshape-sweepieej-" + std::to_string(::getpid()) + "-" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
+  return qshape::sweep_test::fresh_scratch_dir("sweepieej", name);
 }
 
 const std::filesystem::path kIeejConfig =

@@ -7,16 +7,13 @@
 
 #include <catch2/catch.hpp>
 
+#include "scratch_files.hpp"
 #include "sweep/sweep_output.hpp"
 
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("qshape-sweepcli-" + std::to_string(::getpid()) + "-" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return qshape::sweep_test::fresh_scratch_dir("sweepcli", name);
 }
 
 int run(const std::string& command) {
