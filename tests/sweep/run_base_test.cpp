@@ -42,11 +42,7 @@ SweepSpec load(const std::filesystem::path& dir, const std::string& sweep_text) 
 }
 
 std::vector<SweepRow> run(const SweepSpec& spec, const std::filesystem::path& out, int jobs) {
-  const auto evaluator = make_point_evaluator(spec);
-  SweepRunOptions options;
-  options.jobs = jobs;
-  run_sweep(spec, *evaluator, out, options);
-  return read_result_rows(out);
+  return qshape::sweep_test::run_and_read_rows(spec, out, jobs);
 }
 
 // max_f (s_ddob_db - s_baseline_db) and its frequency, from the run's fig5_sensitivity.csv.

@@ -40,11 +40,7 @@ SweepSpec load(const std::filesystem::path& dir, const std::string& sweep_text) 
 }
 
 std::vector<SweepRow> run(const SweepSpec& spec, const std::filesystem::path& out, int jobs) {
-  const auto evaluator = make_point_evaluator(spec);
-  SweepRunOptions options;
-  options.jobs = jobs;
-  run_sweep(spec, *evaluator, out, options);
-  return read_result_rows(out);
+  return qshape::sweep_test::run_and_read_rows(spec, out, jobs);
 }
 
 // A number of the case study (NaN as null, as the sweep records it).
