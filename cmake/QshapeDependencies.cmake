@@ -18,6 +18,17 @@ if(NOT TARGET qshape_deps_suitesparse)
     INTERFACE_LINK_LIBRARIES "${_qshape_ss_libs}")
 endif()
 
+# Dense kernels: Eigen hands its matrix products, triangular solves and rank updates to the
+# system BLAS (EIGEN_USE_BLAS, a public definition of qshape_solver, so that every translation
+# unit using qshape instantiates Eigen alike), and the PSD cone calls LAPACK's symmetric
+# eigensolvers through the C prototypes of lapack.h (liblapacke-dev). Debian picks the
+# BLAS/LAPACK implementation through alternatives; scripts/install-deps.sh installs the pthread
+# OpenBLAS, which picks its kernels for the CPU at run time (AVX2/FMA here) while our own code
+# stays at the baseline x86-64 ISA.
+find_package(BLAS REQUIRED)
+find_package(LAPACK REQUIRED)
+find_path(QSHAPE_LAPACK_C_HEADER_DIR lapack.h REQUIRED)
+
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(Ceres REQUIRED)
 find_package(fmt REQUIRED)

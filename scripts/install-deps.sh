@@ -5,7 +5,7 @@ set -euo pipefail
 profile="${1:-build}"
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libceres-dev catch2
   libbenchmark-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libfftw3-dev
-  gnuplot-nox)
+  libopenblas-pthread-dev liblapacke-dev gnuplot-nox)
 if [[ "$profile" == "test" ]]; then
   # Independent references and tools the tests call when present (they skip otherwise).
   packages+=(python3-scipy coinor-csdp sdpa parallel clang libfuzzer-14-dev)

@@ -6,8 +6,11 @@ set_target_properties(qshape_solver PROPERTIES EXPORT_NAME solver OUTPUT_NAME qs
                                                VERSION ${PROJECT_VERSION} SOVERSION 0)
 target_include_directories(qshape_solver
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(qshape_solver PUBLIC Eigen3::Eigen PRIVATE qshape_deps_suitesparse PkgConfig::FFTW3 fmt::fmt)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${QSHAPE_LAPACK_C_HEADER_DIR})
+target_compile_definitions(qshape_solver PUBLIC EIGEN_USE_BLAS)
+target_link_libraries(qshape_solver PUBLIC Eigen3::Eigen BLAS::BLAS
+                      PRIVATE LAPACK::LAPACK ${CMAKE_DL_LIBS} qshape_deps_suitesparse PkgConfig::FFTW3
+                              fmt::fmt)
 qshape_set_warnings(qshape_solver)
 install(TARGETS qshape_solver EXPORT qshapeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <iostream>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "plot/atomic_file.hpp"
+#include "qshape/solver/dense_kernels.hpp"
 #include "sweep/progress_bar.hpp"
 #include "sweep/sweep_output.hpp"
 
@@ -128,6 +130,14 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const PointEvaluator& evaluator
   int jobs =
       options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
   jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(todo.size(), 1))));
+  if (const solver::BlasInfo blas = solver::blas_info(); jobs > 1 && !blas.concurrent_calls_safe) {
+    // Wrong products, not just slow ones: refuse to race rather than write wrong rows.
+    (progress_stream != nullptr ? *progress_stream : std::cerr)
+        << "qshape sweep: warning: " << blas.name
+        << " is not safe for concurrent calls; running 1 job instead of " << jobs
+        << " (install libopenblas0-pthread for parallel points)\n";
+    jobs = 1;
+  }
   {
     std::vector<std::jthread> pool;
     for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);

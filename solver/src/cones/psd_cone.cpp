@@ -7,6 +7,7 @@
 #include <Eigen/SVD>
 
 #include "cones/cone.hpp"
+#include "dense/symmetric_eigen.hpp"
 
 namespace qshape::solver::detail {
 namespace {
@@ -38,30 +39,30 @@ Vector diagonal_of_svec(ConstVectorRef v, Index n) {
 // which those eigenvalues keep ~1e-8 relative accuracy.
 bool singular_pairs_by_eigenproblem(const Matrix& p, Vector& l, Matrix& v) {
   const Index n = p.cols();
-  Matrix gram = Matrix::Zero(n, n);
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(p.transpose());
-  Eigen::SelfAdjointEigenSolver<Matrix> eig(gram);  // reads the lower triangle
-  if (eig.info() != Eigen::Success) return false;
-  const Vector& e = eig.eigenvalues();
+  Matrix gram(n, n);
+  gram.noalias() = p.transpose() * p;  // a full GEMM: the BLAS beats Eigen's own rank update
+  Vector e;
+  if (!symmetric_eigen_decomposition(gram, e, v)) return false;  // reads the lower triangle
   const double accuracy_floor =
       1e8 * static_cast<double>(n) * std::numeric_limits<double>::epsilon() * e(n - 1);
   if (!(e(0) > accuracy_floor)) return false;
   l = e.cwiseSqrt();
-  v = eig.eigenvectors();
   return true;
 }
 
-// Largest alpha with I + alpha M >= 0 for symmetric M: -1 / lambda_min(M), or infinity.
+// Largest alpha with I + alpha M >= 0 for symmetric M (lower triangle read): -1 / lambda_min(M),
+// or infinity; 0 when the eigenvalue cannot be computed (a non-finite direction).
 double step_to_boundary(const Matrix& m) {
-  Eigen::SelfAdjointEigenSolver<Matrix> eig(m, Eigen::EigenvaluesOnly);
-  const double smallest = eig.eigenvalues()(0);
+  const double smallest = smallest_eigenvalue(m);
+  if (std::isnan(smallest)) return 0.0;
   return smallest < 0.0 ? -1.0 / smallest : std::numeric_limits<double>::infinity();
 }
 
-// B B' for square B, both triangles filled.
+// B B' for square B, both triangles filled (the lower one mirrored: exactly symmetric). A full
+// GEMM, which the BLAS runs faster than Eigen's own rank update with half the flops.
 Matrix gram_of_columns(const Matrix& b) {
-  Matrix out = Matrix::Zero(b.rows(), b.rows());
-  out.selfadjointView<Eigen::Lower>().rankUpdate(b);
+  Matrix out(b.rows(), b.rows());
+  out.noalias() = b * b.transpose();
   return out.selfadjointView<Eigen::Lower>();
 }
 
@@ -74,10 +75,7 @@ class PsdCone final : public Cone {
 
   void unit_element(VectorRef e) const override { e = svec(Matrix::Identity(n_, n_)); }
 
-  double margin(ConstVectorRef v) const override {
-    Eigen::SelfAdjointEigenSolver<Matrix> eig(smat(v, n_), Eigen::EigenvaluesOnly);
-    return eig.eigenvalues()(0);
-  }
+  double margin(ConstVectorRef v) const override { return smallest_eigenvalue(smat(v, n_)); }
 
   // NT scaling: S = Ls Ls', Z = Lz Lz', and the singular values l (right vectors V) of
   // P = Lz'Ls; then

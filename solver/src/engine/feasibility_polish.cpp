@@ -25,6 +25,20 @@ SolvedLevel solved_level(const Metrics& m, double x_violation, const Options& op
   return SolvedLevel::none;
 }
 
+// A projected point's gap, taken as the larger of the objectives' gap and s'z / tau^2 (the
+// numerator of DIMACS error 6). On the iterates both agree up to the residuals, but the
+// projections can leave the objectives within the tolerance while s'z is not (SDPLIB hinf1:
+// objective gap 5e-9, s'z 1.6e-6); such a point is not optimal.
+Metrics with_complementarity_gap(const Metrics& m, const UnscaledPoint& u, double tau) {
+  Metrics out = m;
+  const double complementarity = std::abs(u.s.dot(u.z)) / (tau * tau);
+  out.gap_abs = std::max(m.gap_abs, complementarity);
+  out.gap_rel =
+      std::max(m.gap_rel, complementarity / std::max(1.0, std::min(std::abs(m.primal_objective),
+                                                                   std::abs(m.dual_objective))));
+  return out;
+}
+
 }  // namespace
 
 PolishedPoint polish_feasibility(const ConicProblem& P, const ConeSet& cones, KktSolver& kkt,
@@ -107,14 +121,19 @@ PolishChoice choose_polished_point(const PolishContext& context, const Iterate& 
       c.point.z = polished.z;
     }
     const bool changed = v.primal || v.dual;
-    c.metrics =
-        changed ? evaluate(context.problem, unscale(context.equilibration, c.point), c.point.tau)
-                : metrics;
+    Metrics tested = metrics;
+    if (changed) {
+      const UnscaledPoint u = unscale(context.equilibration, c.point);
+      c.metrics = evaluate(context.problem, u, c.point.tau);
+      tested = with_complementarity_gap(c.metrics, u, c.point.tau);
+    } else {
+      c.metrics = metrics;
+    }
     // A projected x has s+ = h tau - G x strictly inside K (polish_feasibility).
     const XConeCheck x_check =
         v.primal ? XConeCheck{context.cones.margin(polished.s), 0.0} : unpolished;
     c.x_margin = x_check.margin;
-    c.level = solved_level(c.metrics, x_check.violation, context.options);
+    c.level = solved_level(tested, x_check.violation, context.options);
     c.what = v.what;
     if (!have_best || key(c) > key(best)) {
       best = std::move(c);

@@ -1,0 +1,96 @@
+// The LAPACK eigensolvers of the PSD cone against Eigen's own (a second implementation), and the
+// BLAS's thread safety that parallel sweeps rely on, checked by concurrent products.
+#include <cmath>
+#include <limits>
+#include <thread>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <catch2/catch.hpp>
+
+#include "dense/symmetric_eigen.hpp"
+#include "qshape/solver/dense_kernels.hpp"
+
+namespace qs = qshape::solver;
+namespace qd = qshape::solver::detail;
+
+namespace {
+
+// Symmetric with eigenvalues spread over [-scale, scale] and a cluster at the bottom.
+Eigen::MatrixXd random_symmetric(Eigen::Index n, unsigned seed, double scale) {
+  std::srand(seed);
+  const Eigen::MatrixXd q =
+      Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(n, n)).householderQ();
+  Eigen::VectorXd d = scale * Eigen::VectorXd::Random(n);
+  if (n > 2) d(1) = d(0) = -1.5 * scale;  // a double smallest eigenvalue
+  return q * d.asDiagonal() * q.transpose();
+}
+
+}  // namespace
+
+TEST_CASE("LAPACK eigenvalues and vectors equal Eigen's SelfAdjointEigenSolver") {
+  for (const Eigen::Index n : {1, 2, 7, 35, 130}) {
+    for (const double scale : {1e-6, 1.0, 1e6}) {
+      CAPTURE(n, scale);
+      const Eigen::MatrixXd a = random_symmetric(n, static_cast<unsigned>(n) + 11U, scale);
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> reference(a);
+      const double tolerance = 1e-12 * static_cast<double>(n) * a.norm();
+      Eigen::VectorXd values;
+      Eigen::MatrixXd vectors;
+      REQUIRE(qd::symmetric_eigen_decomposition(a, values, vectors));
+      CHECK((values - reference.eigenvalues()).cwiseAbs().maxCoeff() <= tolerance);
+      CHECK((a * vectors - vectors * values.asDiagonal()).norm() <= tolerance);
+      CHECK((vectors.transpose() * vectors - Eigen::MatrixXd::Identity(n, n)).norm() <=
+            1e-12 * static_cast<double>(n));
+      CHECK(std::abs(qd::smallest_eigenvalue(a) - reference.eigenvalues()(0)) <= tolerance);
+    }
+  }
+}
+
+TEST_CASE("The eigensolvers read the lower triangle and report non-finite input") {
+  const Eigen::MatrixXd a = random_symmetric(9, 3U, 1.0);
+  Eigen::MatrixXd lower_only = a;
+  lower_only.triangularView<Eigen::StrictlyUpper>().setConstant(1e300);
+  CHECK(qd::smallest_eigenvalue(lower_only) ==
+        Approx(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues()(0)).epsilon(1e-12));
+  Eigen::MatrixXd bad = a;
+  bad(4, 2) = std::numeric_limits<double>::quiet_NaN();
+  CHECK(std::isnan(qd::smallest_eigenvalue(bad)));
+  Eigen::VectorXd values;
+  Eigen::MatrixXd vectors;
+  CHECK_FALSE(qd::symmetric_eigen_decomposition(bad, values, vectors));
+}
+
+TEST_CASE("BLAS products from concurrent threads equal the single-threaded ones") {
+  const qs::BlasInfo info = qs::blas_info();
+  INFO(info.name);
+  if (!info.concurrent_calls_safe) {
+    WARN("skipped: " << info.name << " is not safe for concurrent calls (sweeps run 1 job)");
+    return;
+  }
+  // Orders around OpenBLAS's small-matrix path and its blocked one.
+  const std::vector<Eigen::Index> orders{35, 130};
+  for (const Eigen::Index n : orders) {
+    CAPTURE(n);
+    constexpr int kThreads = 4, kRepeats = 300;
+    std::vector<Eigen::MatrixXd> a(kThreads), b(kThreads), expected(kThreads);
+    for (int t = 0; t < kThreads; ++t) {
+      a[t] = random_symmetric(n, 100U + static_cast<unsigned>(t), 1.0);
+      b[t] = random_symmetric(n, 200U + static_cast<unsigned>(t), 1.0);
+      expected[t] = a[t] * b[t];
+    }
+    std::vector<int> mismatches(kThreads, 0);
+    {
+      std::vector<std::jthread> pool;
+      for (int t = 0; t < kThreads; ++t)
+        pool.emplace_back([&, t] {
+          Eigen::MatrixXd c(n, n);
+          for (int r = 0; r < kRepeats; ++r) {
+            c.noalias() = a[t] * b[t];
+            if (c != expected[t]) ++mismatches[t];
+          }
+        });
+    }
+    for (int t = 0; t < kThreads; ++t) CHECK(mismatches[t] == 0);
+  }
+}
