@@ -42,7 +42,10 @@ TEST_CASE("LAPACK eigenvalues and vectors equal Eigen's SelfAdjointEigenSolver")
       CHECK((a * vectors - vectors * values.asDiagonal()).norm() <= tolerance);
       CHECK((vectors.transpose() * vectors - Eigen::MatrixXd::Identity(n, n)).norm() <=
             1e-12 * static_cast<double>(n));
-      CHECK(std::abs(qd::smallest_eigenvalue(a) - reference.eigenvalues()(0)) <= tolerance);
+      for (const auto accuracy :
+           {qd::EigenvalueAccuracy::absolute, qd::EigenvalueAccuracy::relative})
+        CHECK(std::abs(qd::smallest_eigenvalue(a, accuracy) - reference.eigenvalues()(0)) <=
+              tolerance);
     }
   }
 }
@@ -51,11 +54,11 @@ TEST_CASE("The eigensolvers read the lower triangle and report non-finite input"
   const Eigen::MatrixXd a = random_symmetric(9, 3U, 1.0);
   Eigen::MatrixXd lower_only = a;
   lower_only.triangularView<Eigen::StrictlyUpper>().setConstant(1e300);
-  CHECK(qd::smallest_eigenvalue(lower_only) ==
+  CHECK(qd::smallest_eigenvalue(lower_only, qd::EigenvalueAccuracy::absolute) ==
         Approx(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues()(0)).epsilon(1e-12));
   Eigen::MatrixXd bad = a;
   bad(4, 2) = std::numeric_limits<double>::quiet_NaN();
-  CHECK(std::isnan(qd::smallest_eigenvalue(bad)));
+  CHECK(std::isnan(qd::smallest_eigenvalue(bad, qd::EigenvalueAccuracy::relative)));
   Eigen::VectorXd values;
   Eigen::MatrixXd vectors;
   CHECK_FALSE(qd::symmetric_eigen_decomposition(bad, values, vectors));

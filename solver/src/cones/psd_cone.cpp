@@ -51,9 +51,10 @@ bool singular_pairs_by_eigenproblem(const Matrix& p, Vector& l, Matrix& v) {
 }
 
 // Largest alpha with I + alpha M >= 0 for symmetric M (lower triangle read): -1 / lambda_min(M),
-// or infinity; 0 when the eigenvalue cannot be computed (a non-finite direction).
+// or infinity; 0 when the eigenvalue cannot be computed (a non-finite direction). Absolute
+// accuracy suffices: an error eps ||M|| matters only when alpha is huge, and steps are capped.
 double step_to_boundary(const Matrix& m) {
-  const double smallest = smallest_eigenvalue(m);
+  const double smallest = smallest_eigenvalue(m, EigenvalueAccuracy::absolute);
   if (std::isnan(smallest)) return 0.0;
   return smallest < 0.0 ? -1.0 / smallest : std::numeric_limits<double>::infinity();
 }
@@ -75,7 +76,11 @@ class PsdCone final : public Cone {
 
   void unit_element(VectorRef e) const override { e = svec(Matrix::Identity(n_, n_)); }
 
-  double margin(ConstVectorRef v) const override { return smallest_eigenvalue(smat(v, n_)); }
+  // Relative accuracy: the initial point's shift and the cone checks decide on the sign of a
+  // lambda_min that can be 0 to within eps ||V||.
+  double margin(ConstVectorRef v) const override {
+    return smallest_eigenvalue(smat(v, n_), EigenvalueAccuracy::relative);
+  }
 
   // NT scaling: S = Ls Ls', Z = Lz Lz', and the singular values l (right vectors V) of
   // P = Lz'Ls; then

@@ -37,7 +37,7 @@ bool symmetric_eigen_decomposition(const Eigen::MatrixXd& a, Eigen::VectorXd& va
   return info == 0;
 }
 
-double smallest_eigenvalue(const Eigen::MatrixXd& a) {
+double smallest_eigenvalue(const Eigen::MatrixXd& a, EigenvalueAccuracy accuracy) {
   const double failed = std::numeric_limits<double>::quiet_NaN();
   const lapack_int n = lapack_order(a.rows());
   if (n == 0) return std::numeric_limits<double>::infinity();
@@ -46,9 +46,8 @@ double smallest_eigenvalue(const Eigen::MatrixXd& a) {
   const char jobz = 'N', range = 'I', uplo = 'L';
   const lapack_int first = 1, last = 1;
   const double unused_bound = 0.0;
-  // Twice the safe minimum: bisection to full relative accuracy of the tridiagonal's eigenvalue
-  // (LAPACK's advice for the most accurate result); it costs O(n) per extra bisection step.
-  const double abstol = 2.0 * std::numeric_limits<double>::min();
+  const double abstol =
+      accuracy == EigenvalueAccuracy::relative ? 2.0 * std::numeric_limits<double>::min() : 0.0;
   lapack_int found = 0, info = 0, lwork = -1, liwork = -1, iwork_query = 0, unused_ldz = 1;
   double work_query = 0.0, unused_z = 0.0;
   std::vector<double> eigenvalues(static_cast<std::size_t>(n), failed);  // W(N): also workspace

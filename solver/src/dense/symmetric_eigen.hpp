@@ -13,8 +13,12 @@ namespace qshape::solver::detail {
 bool symmetric_eigen_decomposition(const Eigen::MatrixXd& a, Eigen::VectorXd& values,
                                    Eigen::MatrixXd& vectors);
 
-// lambda_min(A), to the accuracy of bisection (~ n eps ||A||); NaN when LAPACK fails or A has a
-// non-finite entry.
-double smallest_eigenvalue(const Eigen::MatrixXd& a);
+// How far bisection refines lambda_min: to the absolute accuracy eps ||A|| of any backward stable
+// method, or to full relative accuracy of the tridiagonal's eigenvalue (LAPACK's abstol =
+// 2 safmin), which near 0 costs hundreds of bisection steps.
+enum class EigenvalueAccuracy { absolute, relative };
+
+// lambda_min(A); NaN when LAPACK fails or A has a non-finite entry.
+double smallest_eigenvalue(const Eigen::MatrixXd& a, EigenvalueAccuracy accuracy);
 
 }  // namespace qshape::solver::detail
