@@ -9,7 +9,8 @@
 
 namespace qshape::solver::detail {
 
-// A = V diag(values) V' with ascending values and orthonormal V; false when LAPACK fails.
+// A = V diag(values) V' with ascending values and orthonormal V; false when LAPACK fails or A
+// has a non-finite entry (in either triangle: the check is on the whole matrix).
 bool symmetric_eigen_decomposition(const Eigen::MatrixXd& a, Eigen::VectorXd& values,
                                    Eigen::MatrixXd& vectors);
 
