@@ -53,9 +53,9 @@
 #include "qshape/filters/qdesign/qfilter_reduced_problem.hpp"
 #include "qshape/filters/qdesign/qfilter_spec.hpp"
 #include "qshape/filters/systems/elementary_filters.hpp"
-#include "qshape/solver/dense_kernels.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
 #include "qshape/solver/solve.hpp"
+#include "support/blas_context.hpp"
 #include "support/external_sdp_solver.hpp"
 #include "support/process_timer.hpp"
 
@@ -447,10 +447,7 @@ int main(int argc, char** argv) {
   for (auto& arg : rest) bench_args.push_back(arg.data());
   int count = static_cast<int>(bench_args.size());
   benchmark::Initialize(&count, bench_args.data());
-  // The BLAS and its threads per call (1 unless QSHAPE_BLAS_THREADS says otherwise) in the JSON.
-  const qshape::solver::BlasInfo blas = qshape::solver::blas_info();
-  benchmark::AddCustomContext("blas", blas.name);
-  benchmark::AddCustomContext("blas_threads_per_call", std::to_string(blas.threads_per_call));
+  qshape::bench::add_blas_context();
   if (benchmark::ReportUnrecognizedArguments(count, bench_args.data())) return 2;
   try {
     register_sweep(options);

@@ -25,9 +25,9 @@
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
-#include "qshape/solver/dense_kernels.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
 #include "qshape/solver/solve.hpp"
+#include "support/blas_context.hpp"
 #include "support/process_timer.hpp"
 
 namespace {
@@ -187,10 +187,7 @@ int main(int argc, char** argv) {
   }
   int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());
-  // The BLAS and its threads per call (1 unless QSHAPE_BLAS_THREADS says otherwise) in the JSON.
-  const qshape::solver::BlasInfo blas = qshape::solver::blas_info();
-  benchmark::AddCustomContext("blas", blas.name);
-  benchmark::AddCustomContext("blas_threads_per_call", std::to_string(blas.threads_per_call));
+  qshape::bench::add_blas_context();
   TableReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   write_table(reporter, problems, table_prefix);

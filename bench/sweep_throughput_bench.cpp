@@ -22,7 +22,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
-#include "qshape/solver/dense_kernels.hpp"
+#include "support/blas_context.hpp"
 #include "sweep/point_evaluator.hpp"
 #include "sweep/sweep_runner.hpp"
 #include "sweep/sweep_spec.hpp"
@@ -106,10 +106,7 @@ int main(int argc, char** argv) {
   for (std::string& s : rest) bench_args.push_back(s.data());
   int count = static_cast<int>(bench_args.size());
   benchmark::Initialize(&count, bench_args.data());
-  // The BLAS and its threads per call (1 unless QSHAPE_BLAS_THREADS says otherwise) in the JSON.
-  const qshape::solver::BlasInfo blas = qshape::solver::blas_info();
-  benchmark::AddCustomContext("blas", blas.name);
-  benchmark::AddCustomContext("blas_threads_per_call", std::to_string(blas.threads_per_call));
+  qshape::bench::add_blas_context();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   fs::remove_all(options.work_dir);
