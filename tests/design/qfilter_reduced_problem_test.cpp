@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
@@ -200,6 +201,34 @@ TEST_CASE("reduced form (dense and default backends) and P form agree to 1e-7 on
     }
   }
   std::printf("qfilter reduced vs P form: worst relative gamma difference %.2e\n", worst);
+}
+
+// At m = 0 the sensitivity objective's notch poles amplify the engine's cone violation ~1e4 times
+// in the achieved ||1 - z^-m Q||_inf (qfilter_optimal.cpp), so that some designs solved to the
+// default 1e-8 missed gamma by more than 1e-6 and are solved again with tighter tolerances. Every
+// design must meet the check against the level-set norm of its own Q, and its gamma must agree
+// with the P form (the independent route).
+TEST_CASE("sensitivity objective at m = 0: the achieved norm is gamma to 1e-6 for every nk",
+          "[qfilter][reduced]") {
+  int solved_again = 0;
+  for (int nk = 4; nk <= 12; ++nk) {
+    QFilterSpec spec = paper_row(0, nk);
+    spec.objective = QFilterObjective::sensitivity_hinf;
+    const QFilterDesign full = design_optimal_qfilter(spec, p_form());
+    const QFilterDesign reduced = design_optimal_qfilter(spec);
+    INFO("nk " << nk << ": " << reduced.message << " / " << full.message);
+    REQUIRE(full.status == QFilterStatus::optimal);
+    CHECK(reduced.status == QFilterStatus::optimal);
+    const QFilterVerification& v = reduced.verification;
+    const double achieved = std::abs(v.hinf_sensitivity_factor - reduced.gamma) / reduced.gamma;
+    INFO("achieved " << v.hinf_sensitivity_factor << " gamma " << reduced.gamma << " rel "
+                     << achieved << ", P form " << full.gamma);
+    CHECK(v.objective_check == CheckOutcome::passed);
+    CHECK(achieved <= 1e-6);
+    CHECK(std::abs(reduced.gamma - full.gamma) <= 1e-6 * full.gamma);
+    if (reduced.message.find("solved again") != std::string::npos) ++solved_again;
+  }
+  std::printf("sensitivity objective at m = 0: %d of 9 designs solved again\n", solved_again);
 }
 
 // W = 0.5 (1 + z^-1) / (1 - 0.2 z^-1) vanishes at Nyquist, where |Q| is also bounded. (The generic

@@ -138,7 +138,11 @@ TEST_CASE("Documented forms of the SOC and PSD scalings", "[cones]") {
     CHECK((p.R * p.R_inv - Eigen::MatrixXd::Identity(4, 4)).norm() < 1e-12);
     const Eigen::MatrixXd V = p.R * p.R.transpose();
     CHECK((V * Z * V - S).norm() < 1e-10 * S.norm());  // V is the NT scaling point
-    CHECK((p.V_inv * V - Eigen::MatrixXd::Identity(4, 4)).norm() < 1e-10);
+    // V_inv is formed on demand (only H^{-1} needs it): H^{-1} s = z through the public apply.
+    CHECK(p.V_inv.size() == 0);
+    Vector z_back(s.size());
+    W.apply(ScalingOperator::H_inverse, s, z_back);
+    CHECK((z_back - z).norm() < 1e-10 * z.norm());
   }
 }
 

@@ -4,7 +4,10 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "qshape/filters/qdesign/qfilter_design.hpp"
+#include "qshape/filters/qdesign/qfilter_reduced_problem.hpp"
 #include "qshape/solver/solve.hpp"
 
 namespace qshape::filters {
@@ -48,6 +51,45 @@ QFilterDesign solve_built(const BuiltProblem& built, const solver::Options& opti
   return design;
 }
 
+// The verification's check that the achieved objective is gamma (to 1e-6) failed.
+bool objective_missed(const QFilterDesign& design) {
+  return has_design(design.status) &&
+         (design.verification.objective_check == CheckOutcome::failed ||
+          design.verification.hinf_k_check == CheckOutcome::failed);
+}
+
+// The reduced form bounds ||g / a||_inf through gamma |a|^2 - |g|^2 / gamma >= 0 (see
+// qfilter_reduced_problem.hpp): a cone violation delta of the returned X moves the achieved norm
+// by about L delta / (2 gamma min |a|^2), and the notch's poles near the unit circle make min |a|^2
+// small (~5e-4 for the paper's notch), so the engine's 1e-8 tolerances can leave the sensitivity
+// objectives 1e-6 off gamma. Such a design is solved again with tolerances ten times tighter, at
+// most twice; a retry is kept only when it is optimal and meets the check.
+constexpr int kMaxTightenings = 2;
+
+QFilterDesign solve_reduced(const QFilterReducedProblem& built, const solver::Options& options) {
+  QFilterDesign design = solve_built(built, options);
+  solver::Options tightened = options;
+  double earlier_time_s = 0.0;
+  int earlier_iterations = 0;
+  for (int attempt = 0; attempt < kMaxTightenings && objective_missed(design); ++attempt) {
+    earlier_time_s += design.solve_time_s;
+    earlier_iterations += design.iterations;
+    solver::Tolerances& t = tightened.tolerances;
+    t.gap_abs /= 10.0;
+    t.gap_rel /= 10.0;
+    t.feasibility /= 10.0;
+    QFilterDesign retry = solve_built(built, tightened);
+    if (retry.status != QFilterStatus::optimal || objective_missed(retry)) continue;
+    retry.message += fmt::format(
+        "; solved again with tolerances {:.0e} (at {:.0e} the achieved objective missed gamma "
+        "by more than 1e-6; {} earlier iterations)",
+        t.feasibility, t.feasibility * 10.0, earlier_iterations);
+    retry.solve_time_s += earlier_time_s;
+    return retry;
+  }
+  return design;
+}
+
 }  // namespace
 
 solver::BackendKind default_reduced_backend() {
@@ -71,7 +113,7 @@ QFilterDesign design_optimal_qfilter(const QFilterSpec& spec, const QFilterSolve
   // With BackendKind::automatic the engine detects the diagonal-sum structure itself
   // (select_backend gives default_reduced_backend()), and keeps its one safeguard: a small
   // system whose refined structured solves lose accuracy near the end goes on with dense.
-  return solve_built(build_qfilter_reduced_problem(spec), options.solver);
+  return solve_reduced(build_qfilter_reduced_problem(spec), options.solver);
 }
 
 FirOrderSearch find_smallest_feasible_fir_order(const QFilterSpec& spec, int max_fir_order,

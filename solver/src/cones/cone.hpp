@@ -54,6 +54,8 @@ void apply_scaling(const NonnegativeScaling& w, ScalingOperator op, ConstVectorR
 void apply_scaling(const SecondOrderScaling& w, ScalingOperator op, ConstVectorRef in,
                    VectorRef out);
 void apply_scaling(const PsdScaling& w, ScalingOperator op, ConstVectorRef in, VectorRef out);
+// V_inv = R^{-T} R^{-1} of a PSD scaling: the cached matrix, or formed from R_inv when empty.
+Eigen::MatrixXd inverse_gram_of_scaling(const PsdScaling& w);
 
 Eigen::MatrixXd dense_scaling(const NonnegativeScaling& w, ScalingOperator op);
 Eigen::MatrixXd dense_scaling(const SecondOrderScaling& w, ScalingOperator op);

@@ -118,14 +118,24 @@ class PsdCone final : public Cone {
     // its condition number once S is nearly singular.
     w.R_inv.noalias() = u.transpose() * lz.transpose().triangularView<Eigen::Upper>();
     w.R_inv = l_inv_sqrt.asDiagonal() * w.R_inv;
-    w.V = gram_of_columns(w.R);                              // R R'
-    w.V_inv = gram_of_columns(Matrix(w.R_inv.transpose()));  // R^{-T} R^{-1}
+    w.V = gram_of_columns(w.R);  // R R'; V_inv stays empty (inverse_gram_of_scaling)
     lambda = svec(Matrix(l.asDiagonal()));
     block = std::move(w);
     return true;
   }
 
   void jordan_product(ConstVectorRef u, ConstVectorRef v, VectorRef out) const override {
+    // lambda o lambda, once per iteration: the NT lambda is diagonal, so no matrix product.
+    if (is_diagonal_svec(u, n_) && is_diagonal_svec(v, n_)) {
+      const Vector d = diagonal_of_svec(u, n_).cwiseProduct(diagonal_of_svec(v, n_));
+      out.setZero();
+      Index k = 0;
+      for (Index j = 0; j < n_; ++j) {
+        out(k) = d(j);
+        k += n_ - j;
+      }
+      return;
+    }
     const Matrix U = smat(u, n_);
     const Matrix V = smat(v, n_);
     const Matrix UV = U * V;
@@ -189,12 +199,16 @@ Matrix congruence_of(const PsdScaling& w, ScalingOperator op) {
     case ScalingOperator::H:
       return w.V.size() > 0 ? w.V : Matrix(w.R * w.R.transpose());
     case ScalingOperator::H_inverse:
-      return w.V_inv;
+      return inverse_gram_of_scaling(w);
   }
   return w.R;
 }
 
 }  // namespace
+
+Eigen::MatrixXd inverse_gram_of_scaling(const PsdScaling& w) {
+  return w.V_inv.size() > 0 ? w.V_inv : gram_of_columns(Matrix(w.R_inv.transpose()));
+}
 
 std::unique_ptr<Cone> make_psd_cone(Index order) {
   return std::make_unique<PsdCone>(order);

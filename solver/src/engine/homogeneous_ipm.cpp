@@ -84,9 +84,11 @@ class HomogeneousIpm {
   bool update_scaling();
   bool factor();
   void solve_constant_column();
-  void solve_direction(double eta, const Vector& ds_rhs, double dkappa_rhs, Direction& d);
+  Vector complementarity_term(const Vector& ds_rhs) const;
+  void solve_direction(double eta, const Vector& w_lambda_div, double dkappa_rhs, Direction& d);
   void scale_direction(Direction& d) const;
   double max_step(const Direction& d) const;
+  double max_step_scaled(const Direction& d) const;
   void take_step(const Direction& d, double alpha);
   bool predictor_corrector(double mu, Direction& combined, double& sigma);
   bool switch_to_dense_backend(int iteration);
@@ -179,21 +181,27 @@ void HomogeneousIpm::solve_constant_column() {
   kkt_->solve(rhs, constant_);
 }
 
+// W'(lambda \ ds_rhs): the complementarity target as it enters the Newton equations.
+Vector HomogeneousIpm::complementarity_term(const Vector& ds_rhs) const {
+  const Index m = scaled_.num_cone_rows();
+  Vector lambda_div(m), w_lambda_div(m);
+  cones_.jordan_division(lambda_, ds_rhs, lambda_div);
+  scaling_.apply(ScalingOperator::W_transpose, lambda_div, w_lambda_div);
+  return w_lambda_div;
+}
+
 // Newton equations of the embedding for the targets (eta, ds_rhs, dkappa_rhs):
 //   A'dy + G'dz + c dtau = -eta rx,   A dx - b dtau = -eta ry,   G dx + ds - h dtau = -eta rz,
 //   dkappa + c'dx + b'dy + h'dz = -eta rtau,
 //   lambda o (W dz + W^{-T} ds) = ds_rhs,   kappa dtau + tau dkappa = dkappa_rhs.
+// The caller passes w_lambda_div = W'(lambda \ ds_rhs) (complementarity_term).
 // Eliminating ds = W'(lambda \ ds_rhs) - H dz and dkappa leaves K0 d + dtau (c, -b, -h) = r, so
 // d = d2 + dtau d1 with K0 d1 = (-c, b, h) (solve_constant_column) and K0 d2 = r; then
 //   dtau = (-eta rtau - dkappa_rhs/tau - c'x2 - b'y2 - h'z2) / (c'x1 + b'y1 + h'z1 - kappa/tau),
 // whose denominator is -(||W z1||^2 + kappa/tau) < 0.
-void HomogeneousIpm::solve_direction(double eta, const Vector& ds_rhs, double dkappa_rhs,
+void HomogeneousIpm::solve_direction(double eta, const Vector& w_lambda_div, double dkappa_rhs,
                                      Direction& d) {
   const ConicProblem& P = scaled_;
-  const Index m = P.num_cone_rows();
-  Vector lambda_div(m), w_lambda_div(m);
-  cones_.jordan_division(lambda_, ds_rhs, lambda_div);
-  scaling_.apply(ScalingOperator::W_transpose, lambda_div, w_lambda_div);
   const KktVector rhs{-eta * res_.rx, -eta * res_.ry, -eta * res_.rz - w_lambda_div};
   KktVector d2;
   last_refinement_steps_ = kkt_->solve(rhs, d2);
@@ -230,6 +238,17 @@ double HomogeneousIpm::max_step(const Direction& d) const {
   return alpha;
 }
 
+// The same from the scaled directions (scale_direction): s + alpha ds in K <=> lambda + alpha
+// W^{-T} ds in K, as W^{-T} maps K onto K, and lambda is diagonal in the PSD blocks, so no
+// Cholesky factor is needed. Used for the predictor, whose step only sets sigma.
+double HomogeneousIpm::max_step_scaled(const Direction& d) const {
+  double alpha =
+      std::min(cones_.max_step(lambda_, d.ds_scaled), cones_.max_step(lambda_, d.dz_scaled));
+  if (d.dtau < 0.0) alpha = std::min(alpha, -it_.tau / d.dtau);
+  if (d.dkappa < 0.0) alpha = std::min(alpha, -it_.kappa / d.dkappa);
+  return alpha;
+}
+
 void HomogeneousIpm::take_step(const Direction& d, double alpha) {
   it_.x += alpha * d.dx;
   it_.y += alpha * d.dy;
@@ -248,13 +267,15 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
   solve_constant_column();
 
   // 3. Predictor (affine scaling) direction: targets lambda o lambda -> 0, tau kappa -> 0.
+  // Its complementarity term W'(lambda \ (-lambda o lambda)) = -W'lambda is -s (NT: W'lambda =
+  // W'W z = s), so no product with W' is needed.
   const Index m = scaled_.num_cone_rows();
   Vector lambda_sq(m);
   cones_.jordan_product(lambda_, lambda_, lambda_sq);
   Direction affine;
-  solve_direction(1.0, -lambda_sq, -it_.tau * it_.kappa, affine);
+  solve_direction(1.0, -it_.s, -it_.tau * it_.kappa, affine);
   scale_direction(affine);
-  const double alpha_affine = std::min(1.0, max_step(affine));
+  const double alpha_affine = std::min(1.0, max_step_scaled(affine));
 
   // 4. Centring sigma = (1 - alpha_aff)^3 (Mehrotra's heuristic).
   sigma = std::pow(1.0 - alpha_affine, 3);
@@ -265,7 +286,7 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
   cones_.unit_element(e);
   const Vector ds_rhs = -lambda_sq - correction + sigma * mu * e;
   const double dkappa_rhs = -it_.tau * it_.kappa - affine.dtau * affine.dkappa + sigma * mu;
-  solve_direction(1.0 - sigma, ds_rhs, dkappa_rhs, combined);
+  solve_direction(1.0 - sigma, complementarity_term(ds_rhs), dkappa_rhs, combined);
   return true;
 }
 

@@ -15,12 +15,6 @@ double norm_inf(const KktVector& v) {
   return r;
 }
 
-void subtract(const KktVector& a, const KktVector& b, KktVector& out) {
-  out.x = a.x - b.x;
-  out.y = a.y - b.y;
-  out.z = a.z - b.z;
-}
-
 }  // namespace
 
 KktSolver::KktSolver(const ConicProblem& scaled_problem, KktBackend& backend,
@@ -32,12 +26,21 @@ FactorStatus KktSolver::factor(const ConeScaling& scaling) {
   return backend_.factor(scaling, regularization_from(options_, scaling));
 }
 
-void KktSolver::multiply(const KktVector& d, KktVector& out) const {
-  out.x = problem_.A.transpose() * d.y + problem_.G.transpose() * d.z;
-  out.y = problem_.A * d.x;
-  Vector Hz(d.z.size());
-  scaling_->apply(ScalingOperator::H, d.z, Hz);
-  out.z = problem_.G * d.x - Hz;
+void KktSolver::residual(const KktVector& r, const KktVector& d, KktVector& e) const {
+  e.x = r.x - (problem_.A.transpose() * d.y + problem_.G.transpose() * d.z);
+  e.y = r.y - problem_.A * d.x;
+  const Index exact = backend_.rows_satisfied_by_construction();
+  Vector Hz = Vector::Zero(d.z.size());
+  for (std::size_t k = 0; k < scaling_->num_cones(); ++k) {
+    const Index first = scaling_->offset(k), size = scaling_->cones()[k].size();
+    if (first + size <= exact) continue;  // a block only partly covered is checked in full
+    scaling_->apply_block(k, ScalingOperator::H, d.z.segment(first, size), Hz.segment(first, size));
+  }
+  e.z = r.z - (problem_.G * d.x - Hz);
+  for (std::size_t k = 0; k < scaling_->num_cones(); ++k) {
+    const Index first = scaling_->offset(k), size = scaling_->cones()[k].size();
+    if (first + size <= exact) e.z.segment(first, size).setZero();
+  }
 }
 
 // Refinement: d <- d + B^{-1}(r - K0 d) while the residual falls by at least stop_ratio and is
@@ -45,29 +48,28 @@ void KktSolver::multiply(const KktVector& d, KktVector& out) const {
 int KktSolver::solve(const KktVector& r, KktVector& d) {
   backend_.solve(r.x, r.y, r.z, d.x, d.y, d.z);
   const double target = options_.refinement_rel_tol * (1.0 + norm_inf(r));
-  KktVector Kd, e, correction, candidate;
-  multiply(d, Kd);
-  subtract(r, Kd, e);
-  double residual = norm_inf(e);
+  KktVector e, correction, candidate;
+  residual(r, d, e);
+  double residual_norm = norm_inf(e);
   int steps = 0;
-  while (steps < options_.refinement_max_steps && residual > target && std::isfinite(residual)) {
+  while (steps < options_.refinement_max_steps && residual_norm > target &&
+         std::isfinite(residual_norm)) {
     backend_.solve(e.x, e.y, e.z, correction.x, correction.y, correction.z);
     candidate.x = d.x + correction.x;
     candidate.y = d.y + correction.y;
     candidate.z = d.z + correction.z;
-    multiply(candidate, Kd);
     KktVector e_new;
-    subtract(r, Kd, e_new);
+    residual(r, candidate, e_new);
     const double new_residual = norm_inf(e_new);
     ++steps;
-    if (!(new_residual < residual)) break;
-    const bool enough_progress = new_residual * options_.refinement_stop_ratio <= residual;
+    if (!(new_residual < residual_norm)) break;
+    const bool enough_progress = new_residual * options_.refinement_stop_ratio <= residual_norm;
     d = std::move(candidate);
     e = std::move(e_new);
-    residual = new_residual;
+    residual_norm = new_residual;
     if (!enough_progress) break;
   }
-  last_residual_ = residual / (1.0 + norm_inf(r));
+  last_residual_ = residual_norm / (1.0 + norm_inf(r));
   return steps;
 }
 

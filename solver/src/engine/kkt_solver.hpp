@@ -22,8 +22,8 @@ class KktSolver {
   double last_residual() const { return last_residual_; }  // relative, of the last solve
 
  private:
-  // out = K0 d
-  void multiply(const KktVector& d, KktVector& out) const;
+  // e = r - K0 d; zero on the rows the backend satisfies by construction, where H is not applied.
+  void residual(const KktVector& r, const KktVector& d, KktVector& e) const;
 
   const ConicProblem& problem_;
   KktBackend& backend_;

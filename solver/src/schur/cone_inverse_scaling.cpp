@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "cones/cone.hpp"
+
 namespace qshape::solver::schur {
 namespace {
 
@@ -35,7 +37,7 @@ void inverse_scalings_from(const ConeScaling& scaling, std::vector<ConeInverseSc
         break;
       }
       case ConeKind::psd:
-        s.congruence = scaling.psd(k).V_inv;
+        s.congruence = detail::inverse_gram_of_scaling(scaling.psd(k));
         break;
     }
   }

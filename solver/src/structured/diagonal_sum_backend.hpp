@@ -41,6 +41,10 @@ class DiagonalSumBackend final : public KktBackend {
   void solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx, Vector& dy,
              Vector& dz) override;
   Regularization used_regularization() const override { return used_; }
+  // The PSD block's rows: solve() sets dx there to -(rz + H dz) ./ d (G = -diag(d) on them).
+  Index rows_satisfied_by_construction() const override {
+    return rows_ ? rows_->column_scale.size() : 0;
+  }
 
   // Which elimination of the cone block Z the last factor() used (see above).
   enum class ConeBlockMethod { none, direct, low_rank };

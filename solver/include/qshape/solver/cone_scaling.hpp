@@ -48,9 +48,11 @@ struct SecondOrderScaling {
 struct PsdScaling {
   Eigen::MatrixXd R;      // W svec(Z) = svec(R' Z R)
   Eigen::MatrixXd R_inv;  // R^{-1}
-  Eigen::MatrixXd V_inv;  // R^{-T} R^{-1}, symmetric positive definite: H^{-1} = V_inv (x)s V_inv
   // R R' (H = V (x)s V), cached by the engine's scaling update; empty means "form R R'".
   Eigen::MatrixXd V;
+  // R^{-T} R^{-1} (H^{-1} = V_inv (x)s V_inv); empty means "form it": the engine leaves it empty,
+  // since only H^{-1} needs it (the reduced Schur complement backend), not the iteration itself.
+  Eigen::MatrixXd V_inv;
 };
 
 // Linear maps of the scaling, applied to a vector of cone rows.

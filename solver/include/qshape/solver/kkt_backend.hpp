@@ -68,6 +68,11 @@ class KktBackend {
                      Vector& dz) = 0;
   // Regularisation actually used by the last factor() (after any dynamic increase).
   virtual Regularization used_regularization() const = 0;
+  // The leading cone rows whose rows of K0, G dx - H dz = rz, solve() satisfies by construction
+  // (it computes dx there from rz + H dz). The refinement's residual skips them: there it would
+  // only compare two roundings of H dz, which refinement cannot reduce, at the price of a
+  // product with H. Default 0: every row is checked.
+  virtual Index rows_satisfied_by_construction() const { return 0; }
 };
 
 // Structural choice for BackendKind::automatic:
