@@ -1,7 +1,9 @@
 #include "structured/autocorrelation.hpp"
 
+#include <map>
 #include <mutex>
 #include <stdexcept>
+#include <utility>
 
 #include <fftw3.h>
 
@@ -13,6 +15,58 @@ namespace {
 std::mutex& fftw_planner_mutex() {
   static std::mutex mutex;
   return mutex;
+}
+
+// The forward and inverse plans of one transform size, made once per process: a sweep solves
+// thousands of problems of one size, and planning (even FFTW_ESTIMATE) cost about as much as an
+// iteration's transforms at n_k 32. Plans are executed on each object's own buffers through the
+// new-array interface, which is thread-safe; fftw_alloc gives every buffer the same alignment.
+struct TransformPlans {
+  fftw_plan forward = nullptr;
+  fftw_plan inverse = nullptr;
+};
+
+class PlanCache {
+ public:
+  ~PlanCache() {
+    for (auto& entry : plans_) {
+      fftw_destroy_plan(entry.second.forward);
+      fftw_destroy_plan(entry.second.inverse);
+    }
+  }
+  // Under fftw_planner_mutex().
+  TransformPlans plans(Index rows, Index cols) {
+    const auto found = plans_.find({rows, cols});
+    if (found != plans_.end()) return found->second;
+    const std::size_t real_count = static_cast<std::size_t>(rows * cols);
+    const std::size_t complex_count = static_cast<std::size_t>(rows * (cols / 2 + 1));
+    double* real = fftw_alloc_real(real_count);
+    fftw_complex* spectrum = fftw_alloc_complex(complex_count);
+    TransformPlans made;
+    if (real != nullptr && spectrum != nullptr) {
+      made.forward = fftw_plan_dft_r2c_2d(static_cast<int>(rows), static_cast<int>(cols), real,
+                                          spectrum, FFTW_ESTIMATE);
+      made.inverse = fftw_plan_dft_c2r_2d(static_cast<int>(rows), static_cast<int>(cols), spectrum,
+                                          real, FFTW_ESTIMATE);
+    }
+    fftw_free(real);
+    fftw_free(spectrum);
+    if (made.forward == nullptr || made.inverse == nullptr) {
+      if (made.forward != nullptr) fftw_destroy_plan(made.forward);
+      if (made.inverse != nullptr) fftw_destroy_plan(made.inverse);
+      throw std::runtime_error("FFTW could not plan the autocorrelation transform");
+    }
+    plans_.emplace(std::make_pair(rows, cols), made);
+    return made;
+  }
+
+ private:
+  std::map<std::pair<Index, Index>, TransformPlans> plans_;
+};
+
+PlanCache& plan_cache() {
+  static PlanCache cache;
+  return cache;
 }
 
 // The smallest 2^a 3^b 5^c 7^d >= n: sizes FFTW transforms fastest.
@@ -33,22 +87,20 @@ Autocorrelation2d::Autocorrelation2d(Index size)
   const std::size_t real_count = static_cast<std::size_t>(rows_ * cols_);
   const std::size_t complex_count = static_cast<std::size_t>(rows_ * (cols_ / 2 + 1));
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  const TransformPlans plans = plan_cache().plans(rows_, cols_);
+  forward_ = plans.forward;
+  inverse_ = plans.inverse;
   real_ = fftw_alloc_real(real_count);
-  auto* spectrum = fftw_alloc_complex(complex_count);
-  complex_ = spectrum;
-  if (real_ == nullptr || spectrum == nullptr) throw std::bad_alloc();
-  forward_ = fftw_plan_dft_r2c_2d(static_cast<int>(rows_), static_cast<int>(cols_), real_, spectrum,
-                                  FFTW_ESTIMATE);
-  inverse_ = fftw_plan_dft_c2r_2d(static_cast<int>(rows_), static_cast<int>(cols_), spectrum, real_,
-                                  FFTW_ESTIMATE);
-  if (forward_ == nullptr || inverse_ == nullptr)
-    throw std::runtime_error("FFTW could not plan the autocorrelation transform");
+  complex_ = fftw_alloc_complex(complex_count);
+  if (real_ == nullptr || complex_ == nullptr) {
+    fftw_free(real_);
+    fftw_free(complex_);
+    throw std::bad_alloc();
+  }
 }
 
 Autocorrelation2d::~Autocorrelation2d() {
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-  if (forward_ != nullptr) fftw_destroy_plan(static_cast<fftw_plan>(forward_));
-  if (inverse_ != nullptr) fftw_destroy_plan(static_cast<fftw_plan>(inverse_));
   fftw_free(real_);
   fftw_free(complex_);
 }
@@ -58,15 +110,15 @@ void Autocorrelation2d::compute(const Eigen::Ref<const Eigen::MatrixXd>& v) {
   std::fill(real_, real_ + real_count, 0.0);
   for (Index i = 0; i < size_; ++i)
     for (Index j = 0; j < size_; ++j) real_[static_cast<std::size_t>(i * cols_ + j)] = v(i, j);
-  fftw_execute(static_cast<fftw_plan>(forward_));
-  // |F|^2: the transform of the autocorrelation (Wiener-Khinchin).
   auto* spectrum = static_cast<fftw_complex*>(complex_);
+  fftw_execute_dft_r2c(static_cast<fftw_plan>(forward_), real_, spectrum);
+  // |F|^2: the transform of the autocorrelation (Wiener-Khinchin).
   const std::size_t complex_count = static_cast<std::size_t>(rows_ * (cols_ / 2 + 1));
   for (std::size_t k = 0; k < complex_count; ++k) {
     spectrum[k][0] = spectrum[k][0] * spectrum[k][0] + spectrum[k][1] * spectrum[k][1];
     spectrum[k][1] = 0.0;
   }
-  fftw_execute(static_cast<fftw_plan>(inverse_));
+  fftw_execute_dft_c2r(static_cast<fftw_plan>(inverse_), spectrum, real_);
 }
 
 }  // namespace qshape::solver::detail

@@ -3,7 +3,8 @@
 //   R(a, b) = sum_{j,q} V(j, q) V(j + a, q + b),   |a|, |b| <= L - 1,
 // from one zero-padded real-to-complex transform, |.|^2 and the inverse transform:
 // O(L^2 log L) instead of the O(L^4) sum. FFTW's planner is not thread-safe, so plans are made
-// and destroyed under one process-wide mutex; executing a plan on its own buffers is safe.
+// under one process-wide mutex, once per transform size, and kept for the process; each object
+// executes them on its own buffers (new-array execute, which is thread-safe).
 #include <Eigen/Core>
 
 #include "qshape/solver/problem.hpp"
@@ -31,7 +32,7 @@ class Autocorrelation2d {
   double normalisation_;
   double* real_ = nullptr;   // rows_ x cols_, row-major (FFTW's order)
   void* complex_ = nullptr;  // rows_ x (cols_ / 2 + 1) fftw_complex
-  void* forward_ = nullptr;  // fftw_plan
+  void* forward_ = nullptr;  // fftw_plan, owned by the process-wide cache
   void* inverse_ = nullptr;
 };
 
