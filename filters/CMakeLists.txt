@@ -6,8 +6,9 @@ set_target_properties(qshape_filters PROPERTIES EXPORT_NAME filters OUTPUT_NAME 
                                                VERSION ${PROJECT_VERSION} SOVERSION 0)
 target_include_directories(qshape_filters
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(qshape_filters PUBLIC qshape_solver Eigen3::Eigen PRIVATE Ceres::ceres fmt::fmt nlohmann_json::nlohmann_json PkgConfig::FFTW3)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${QSHAPE_LAPACK_C_HEADER_DIR})
+# LAPACK: the QZ of the H-infinity level-set pencil (src/systems/generalized_eigen.cpp).
+target_link_libraries(qshape_filters PUBLIC qshape_solver Eigen3::Eigen PRIVATE Ceres::ceres fmt::fmt nlohmann_json::nlohmann_json PkgConfig::FFTW3 LAPACK::LAPACK)
 qshape_set_warnings(qshape_filters)
 install(TARGETS qshape_filters EXPORT qshapeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

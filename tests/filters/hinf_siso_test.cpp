@@ -104,8 +104,7 @@ std::string describe(const TransferFunction& h) {
 struct Worst {
   double vs_state_space = 0.0;
   double vs_grid = 0.0;
-  int compared = 0;     // models where the state-space route ran
-  int qz_failures = 0;  // where its QZ did not converge (it throws; the TF route does not)
+  int compared = 0;  // models compared with the state-space route
 };
 
 // The TransferFunction route against the state-space route and the dense grid.
@@ -131,14 +130,13 @@ void check_routes(const TransferFunction& h, Worst& worst) {
   CHECK(r.peak_frequency >= 0.0);
   CHECK(r.peak_frequency <= pi);
   CHECK(r.peak_frequency_hz == Approx(r.peak_frequency / (2.0 * pi * ts)));
+  // The state-space route (LAPACK's QZ) must succeed on every model; a throw fails the check and
+  // the remaining models still run.
   HinfResult s;
   try {
     s = hinf_norm(to_state_space(h));
-  } catch (const std::runtime_error& e) {
-    // Eigen's QZ occasionally stalls on the level-set pencil (a known weakness of the
-    // state-space route); the grid is then the only second route.
-    ++worst.qz_failures;
-    UNSCOPED_INFO("state-space route failed: " << e.what());
+  } catch (const std::exception& e) {
+    FAIL_CHECK("state-space route threw: " << e.what());
     return;
   }
   ++worst.compared;
@@ -150,12 +148,13 @@ void check_routes(const TransferFunction& h, Worst& worst) {
   CHECK(vs_ss <= 1e-9);
   CHECK(s.upper_bound >= s.value);
   CHECK(s.upper_bound <= s.value * (1.0 + 3e-10));
+  // Its certificate against the grid (a lower bound of the norm), to the comparison tolerance.
+  CHECK(s.upper_bound >= grid * (1.0 - 1e-9));
 }
 
 void report(const char* what, const Worst& worst) {
   WARN(what << ": worst relative difference vs state space " << worst.vs_state_space << " ("
-            << worst.compared << " models, " << worst.qz_failures << " QZ failures), vs grid "
-            << worst.vs_grid);
+            << worst.compared << " models), vs grid " << worst.vs_grid);
 }
 
 double log_uniform(std::mt19937& rng, double lo, double hi) {
@@ -204,7 +203,7 @@ TEST_CASE("SISO H-infinity: transfer-function route = state-space route = dense 
     check_routes(TransferFunction(num, den, ts), worst);
   }
   report("random IIR", worst);
-  CHECK(worst.compared >= 160);
+  CHECK(worst.compared == 200);
 }
 
 TEST_CASE("SISO H-infinity: transfer-function route = state-space route = dense grid (random FIR)",
@@ -289,6 +288,71 @@ TEST_CASE("SISO H-infinity: hard cases agree with the state-space route and the 
       CHECK(r.upper_bound <= r.value * (1.0 + 3e-10));
     }
     CHECK(hinf_norm(TransferFunction::delay(3, ts)).value == Approx(1.0).epsilon(1e-15));
+  }
+  SECTION("ill-conditioned level-set pencils: QZ puts crossings 2e-6 and 3e-7 off the circle") {
+    // Drawn by the random IIR generator above with seeds 4 (trial 225) and 3 (trial 7): with an
+    // acceptance radius of 1e-7 the state-space route missed crossings and certified a level
+    // 0.6 % and 0.4 % below the norm.
+    check_routes(TransferFunction(
+                     {1.600523747301167e-06, -8.2599212155226709e-07, -4.2142838706821782e-07,
+                      1.7776310866734822e-07, 1.2418927732518167e-07},
+                     {3.6682354653163052, 16.369011029393917, 31.491156696194885,
+                      33.784518980768084, 21.88599891367398, 8.4171917647428423, 1.559525609903236},
+                     ts),
+                 worst);
+    check_routes(
+        TransferFunction(
+            {1.0208131190488881e-06,  -1.336819972698427e-06,  2.4444331280902757e-06,
+             -1.3591505525910467e-06, 1.1441982590077704e-06,  1.1967738293779003e-06,
+             -2.1096719692810859e-06, 3.0531831360137301e-06,  -3.1199518771915324e-06,
+             2.4066054250575581e-06,  -1.4004164064553299e-06, 7.6616712823504216e-07,
+             -2.8181777436783644e-07, 1.1734715177929506e-07,  -1.8678067184459392e-08,
+             3.3685300242596847e-09,  1.4801146942057446e-09,  -6.023843675026762e-11,
+             6.9287168778515077e-11,  1.1560397901537138e-11},
+            {8.5228864834643883, -1.8232299167771449, 1.0310835464247032, -2.3105577692179327,
+             3.2685372743870382, -4.1351890844693768, -3.6292797195889164, 0.3286360637658956,
+             1.5938811801320245, 0.73725415866459187, 0.27659650859360579, 0.064704013556452514,
+             0.0080353523271863066, 0.0006485717908034464, 4.4965585705532984e-05,
+             1.9446972678733822e-06, 5.1818080527862443e-08},
+            ts),
+        worst);
+  }
+  SECTION("a sharp resonance at gain 1.5e11: Chebyshev crossings pushed off the real axis") {
+    // Drawn by the random IIR generator above (seed 1, trial 75). The cancellation in
+    // |N|^2 / gamma^2 - |D|^2 moved the two roots bracketing the peak more than 1e-6 into the
+    // complex plane; with that acceptance tolerance the transfer-function route certified
+    // 1.5343e11, 0.16 % below the norm that the state-space route finds (1.5368e11).
+    check_routes(TransferFunction({412000.71096517635, 453342.29626916023, 392322.35139637318,
+                                   289483.25898905599, 91709.268726435621, 24445.101961144694},
+                                  {0.38648613268250004, -1.4293922885613919, 2.0908772654818555,
+                                   -1.4225783334949222, 0.38280225012446822},
+                                  ts),
+                 worst);
+  }
+  SECTION("an order-15 resonant model: the Chebyshev series loses too many digits") {
+    // Drawn by a wider random generator (order up to 20, poles up to radius 0.9995). The
+    // coefficients of |D|^2 are ~1e4 times larger than |D(e^{jw})|^2 at the resonance, and the
+    // transfer-function route certified 128.04, 0.1 % below the norm (128.17); such models now go
+    // to the state-space route (hinf_norm(TransferFunction) in norms.cpp).
+    const TransferFunction h(
+        {0.00044952828162722256, -0.00039994739355205878, -3.102476609780834e-05,
+         -0.00032770786142539553, 0.0003724469252453735, -0.0002068874904927917,
+         5.5257741796878144e-05, -3.89687061138704e-06, -1.847093867642132e-06,
+         3.6287092989567154e-07, 4.6111419346835897e-08, -1.625899838944938e-08,
+         5.9697098744718344e-10, -5.8691166405483876e-12},
+        {1.6497209304552733, -10.62552585897264, 31.665807729825705, -58.804025976685409,
+         78.835100164411131, -85.109468900540577, 79.465946700989321, -65.078878289532383,
+         45.896149312613645, -27.816495116396343, 14.882926390280049, -7.1299068024627008,
+         2.9031442943591061, -0.89308022245346297, 0.17542924301543725, -0.016030938042966864},
+        ts);
+    check_routes(h, worst);
+    // The grid of check_routes is coarse for this peak: an independent fine sweep around it.
+    double fine = 0.0;
+    for (int k = 0; k <= 200000; ++k)
+      fine = std::max(fine, std::abs(h.evaluate(0.40 + 0.05 * k / 200000.0)));
+    const HinfResult r = hinf_norm(h);
+    CHECK(fine > 128.1);
+    CHECK(r.upper_bound >= fine * (1.0 - 1e-9));
   }
   SECTION("first-order models: Chebyshev series of degree 1") {
     check_routes(TransferFunction({1.0}, {1.0, -0.9995}, ts), worst);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "qshape/filters/systems/norms.hpp"
 #include "reference_data.hpp"
@@ -54,6 +55,29 @@ TEST_CASE("H-infinity norm matches the dense-grid + refinement reference to 1e-8
     CHECK(tf_error <= 1e-8);
     CHECK(t.upper_bound >= expected * (1.0 - 1e-12));
     CHECK(t.upper_bound <= t.value * (1.0 + 3e-10));
+  }
+}
+
+TEST_CASE("H-infinity norm of random 2x2 MIMO models (6, 8, 12 states) matches the reference",
+          "[filters][norms][reference][hinf_mimo]") {
+  // The reference peaks are sharp (pole radii up to 0.999), so the peak frequency is pinned too.
+  for (const char* name : {"mimo2x2", "mimo2x2_order8", "mimo2x2_order12"}) {
+    const auto& entry = ref::find_entry("systems", name);
+    const StateSpace sys = reference_model(entry);
+    REQUIRE(sys.inputs() == 2);
+    REQUIRE(sys.outputs() == 2);
+    const HinfResult r = hinf_norm(sys);
+    const double expected = entry.at("hinf").at("value").get<double>();
+    const double expected_w = entry.at("hinf").at("w").get<double>();
+    const double error = std::abs(r.value - expected) / expected;
+    INFO(name << " (" << sys.states() << " states): hinf " << r.value << " (ref " << expected
+              << ", rel error " << error << ") at w = " << r.peak_frequency << " (ref "
+              << expected_w << "), upper " << r.upper_bound << ", iterations " << r.iterations);
+    CHECK(r.status == NormStatus::converged);
+    CHECK(error <= 1e-8);
+    CHECK(r.upper_bound >= expected * (1.0 - 1e-12));
+    CHECK(r.upper_bound <= r.value * (1.0 + 3e-10));
+    CHECK(std::abs(r.peak_frequency - expected_w) <= 1e-6);
   }
 }
 

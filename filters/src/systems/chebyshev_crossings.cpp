@@ -33,8 +33,10 @@ std::vector<double> squared_modulus_series(const Polynomial& p, std::size_t size
 // of |H| above gamma, into a complex pair x_r +- j y, or a root near +-1 (a crossing near DC or
 // Nyquist) just outside [-1, 1]. So a root within `tolerance` of [-1, 1] in the complex plane is
 // kept as the two points center +- spread, center = Re x clamped to [-1, 1] and spread = |Im x| +
-// |Re x - center|: the midpoint the iteration then evaluates lies at the would-be bump.
-constexpr double tolerance = 1e-6;
+// |Re x - center|: the midpoint the iteration then evaluates lies at the would-be bump. 1e-6 was
+// too tight: at a sharp resonance of gain 1.5e11 the cancellation in f moved such a pair 1e-6
+// off the real axis, and the certified level fell 0.16 % below the norm (hinf_siso_test).
+constexpr double tolerance = 1e-2;
 
 void add_candidate(std::vector<double>& angles, double re, double im) {
   if (std::abs(im) > tolerance || std::abs(re) > 1.0 + tolerance) return;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -15,6 +16,7 @@
 
 #include "systems/balance.hpp"
 #include "systems/chebyshev_crossings.hpp"
+#include "systems/generalized_eigen.hpp"
 #include "systems/schur_resolvent.hpp"
 
 namespace qshape::filters {
@@ -69,17 +71,19 @@ std::optional<std::vector<double>> crossing_angles(const BalancedModel& m, doubl
   big_n.topLeftCorner(n, n).setIdentity();
   big_n.bottomLeftCorner(n, n) = c.transpose() * s * c;
   big_n.bottomRightCorner(n, n) = f.transpose();
-  // Eigen's default of 400 sweeps per deflation is too few for some pencils of nilpotent (FIR)
-  // models, whose eigenvalues at 0 and infinity cluster; 40 per eigenvalue is LAPACK's budget.
-  Eigen::GeneralizedEigenSolver<MatrixXd> qz;
-  qz.setMaxIterations(std::max<Eigen::Index>(400, 40 * 2 * n));
-  qz.compute(big_m, big_n, false);
-  if (qz.info() != Eigen::Success) return std::nullopt;
-  constexpr double radius_tolerance = 1e-7;
+  // LAPACK's QZ (dggev, generalized_eigen.hpp): Eigen's RealQZ did not converge on ~8 % of these
+  // pencils for random stable IIR models, even with 40 sweeps per eigenvalue.
+  const std::optional<detail::GeneralizedEigenvalues> eig =
+      detail::generalized_eigenvalues(std::move(big_m), std::move(big_n));
+  if (!eig) return std::nullopt;
+  // Rounding moves the unit-circle eigenvalues of an ill-conditioned pencil off the circle (by
+  // 2e-6 for a random 6th-order model, LAPACK's and Eigen's QZ alike); the former radius of 1e-7
+  // then missed crossings and certified a level below the norm.
+  constexpr double radius_tolerance = 1e-2;
   std::vector<double> angles;
   for (Eigen::Index k = 0; k < 2 * n; ++k) {
-    const std::complex<double> alpha = qz.alphas()[k];
-    const double beta = qz.betas()[k];
+    const std::complex<double> alpha(eig->alpha_real[k], eig->alpha_imag[k]);
+    const double beta = eig->beta[k];
     if (std::abs(beta) <= 1e-14 * std::abs(alpha) || beta == 0.0) continue;  // at infinity
     const std::complex<double> z = alpha / beta;
     if (std::abs(std::abs(z) - 1.0) <= radius_tolerance) angles.push_back(std::abs(std::arg(z)));
@@ -242,6 +246,29 @@ HinfResult hinf_norm(const StateSpace& sys, const HinfOptions& options) {
   return *result;
 }
 
+// The crossings of the SISO route are the roots of |N|^2 / gamma^2 - |D|^2, whose Chebyshev
+// coefficients are of the size of (sum |d_i|)^2 while near a lightly damped peak the function is
+// of the size of |D(e^{jw})|^2 there: the cancellation costs log10 of their ratio in digits, and
+// beyond kChebyshevDigitsTrusted the roots can move past the acceptance tolerance and a peak be
+// missed (an order-15 resonant model of a random stress run was certified 0.1 % below its norm).
+// Such models go to the state-space route, whose balanced pencil does not expand D.
+namespace {
+
+constexpr double kChebyshevDigitsTrusted = 8.0;
+
+double chebyshev_digits_lost(const TransferFunction& h, const HinfResult& result,
+                             const std::vector<double>& pole_angles) {
+  double coefficient_sum = 0.0;
+  for (double d : h.denominator().coefficients()) coefficient_sum += std::abs(d);
+  double smallest = std::abs(h.denominator().evaluate_unit_circle(result.peak_frequency));
+  for (double w : pole_angles)
+    smallest = std::min(smallest, std::abs(h.denominator().evaluate_unit_circle(w)));
+  if (!(smallest > 0.0)) return std::numeric_limits<double>::infinity();
+  return 2.0 * std::log10(coefficient_sum / smallest);
+}
+
+}  // namespace
+
 // SISO route: sigma = |N(e^{-jw})| / |D(e^{-jw})| by Horner (O(n) per point) and the crossings
 // as real roots of a Chebyshev series (an n x n eigenproblem, chebyshev_crossings.hpp) instead of
 // the Schur resolvent and the 2n x 2n QZ of the state-space route, to which it falls back when
@@ -264,7 +291,8 @@ HinfResult hinf_norm(const TransferFunction& h, const HinfOptions& options) {
   model.feedthrough_norm = std::abs(h.numerator()[0] / h.denominator()[0]);
   model.sample_time = h.sample_time();
   const std::optional<HinfResult> result = level_set_hinf(sigma, crossings, model, options);
-  if (!result) return hinf_norm(to_state_space(h), options);
+  if (!result || chebyshev_digits_lost(h, *result, model.pole_angles) > kChebyshevDigitsTrusted)
+    return hinf_norm(to_state_space(h), options);
   return *result;
 }
 

@@ -374,7 +374,25 @@ def systems():
     am *= 0.9 / np.max(np.abs(np.linalg.eigvals(am)))
     out.append(ss_entry("mimo2x2", am, rng.standard_normal((6, 2)), rng.standard_normal((2, 6)),
                         rng.standard_normal((2, 2)) * 0.3))
+    # 8. random stable 2x2 MIMO models of orders 8 and 12 with resonances, for the H-infinity
+    # level-set route on MIMO models; the second has two lightly damped modes (0.999, 0.998).
+    for name, seed, radii in (("mimo2x2_order8", 101, (0.995, 0.97, 0.9, 0.6)),
+                              ("mimo2x2_order12", 202, (0.999, 0.998, 0.98, 0.9, 0.8, 0.5))):
+        out.append(ss_entry(name, *random_modal_mimo(np.random.default_rng(seed), radii)))
     return out
+
+
+def random_modal_mimo(rng, radii):
+    """Pole pairs r e^{+-j theta} at the given radii and random angles, in a dense random basis."""
+    n = 2 * len(radii)
+    modal = np.zeros((n, n))
+    for k, r in enumerate(radii):
+        theta = rng.uniform(0.05, np.pi - 0.05)
+        modal[2 * k:2 * k + 2, 2 * k:2 * k + 2] = r * np.array([[np.cos(theta), np.sin(theta)],
+                                                                [-np.sin(theta), np.cos(theta)]])
+    t = rng.standard_normal((n, n)) + 2.0 * np.eye(n)
+    a = t @ modal @ np.linalg.inv(t)
+    return a, rng.standard_normal((n, 2)), rng.standard_normal((2, n)), 0.3 * rng.standard_normal((2, 2))
 
 
 def main():
