@@ -89,6 +89,7 @@ class HomogeneousIpm {
   void scale_direction(Direction& d) const;
   double max_step(const Direction& d) const;
   double max_step_scaled(const Direction& d) const;
+  double limit_by_tau_kappa(const Direction& d, double alpha) const;
   void take_step(const Direction& d, double alpha);
   bool predictor_corrector(double mu, Direction& combined, double& sigma);
   bool switch_to_dense_backend(int iteration);
@@ -232,18 +233,20 @@ void HomogeneousIpm::scale_direction(Direction& d) const {
 
 // Largest alpha keeping s, z in K and tau, kappa >= 0 (exact per cone, see cones/).
 double HomogeneousIpm::max_step(const Direction& d) const {
-  double alpha = std::min(cones_.max_step(it_.s, d.ds), cones_.max_step(it_.z, d.dz));
-  if (d.dtau < 0.0) alpha = std::min(alpha, -it_.tau / d.dtau);
-  if (d.dkappa < 0.0) alpha = std::min(alpha, -it_.kappa / d.dkappa);
-  return alpha;
+  return limit_by_tau_kappa(d,
+                            std::min(cones_.max_step(it_.s, d.ds), cones_.max_step(it_.z, d.dz)));
 }
 
 // The same from the scaled directions (scale_direction): s + alpha ds in K <=> lambda + alpha
 // W^{-T} ds in K, as W^{-T} maps K onto K, and lambda is diagonal in the PSD blocks, so no
 // Cholesky factor is needed. Used for the predictor, whose step only sets sigma.
 double HomogeneousIpm::max_step_scaled(const Direction& d) const {
-  double alpha =
-      std::min(cones_.max_step(lambda_, d.ds_scaled), cones_.max_step(lambda_, d.dz_scaled));
+  return limit_by_tau_kappa(
+      d, std::min(cones_.max_step(lambda_, d.ds_scaled), cones_.max_step(lambda_, d.dz_scaled)));
+}
+
+// min(alpha, the largest step keeping tau, kappa >= 0).
+double HomogeneousIpm::limit_by_tau_kappa(const Direction& d, double alpha) const {
   if (d.dtau < 0.0) alpha = std::min(alpha, -it_.tau / d.dtau);
   if (d.dkappa < 0.0) alpha = std::min(alpha, -it_.kappa / d.dkappa);
   return alpha;

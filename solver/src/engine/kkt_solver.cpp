@@ -29,18 +29,20 @@ FactorStatus KktSolver::factor(const ConeScaling& scaling) {
 void KktSolver::residual(const KktVector& r, const KktVector& d, KktVector& e) const {
   e.x = r.x - (problem_.A.transpose() * d.y + problem_.G.transpose() * d.z);
   e.y = r.y - problem_.A * d.x;
+  // The leading cones inside the backend's exact rows (a block only partly inside is checked).
   const Index exact = backend_.rows_satisfied_by_construction();
+  Index skipped = 0;
   Vector Hz = Vector::Zero(d.z.size());
   for (std::size_t k = 0; k < scaling_->num_cones(); ++k) {
     const Index first = scaling_->offset(k), size = scaling_->cones()[k].size();
-    if (first + size <= exact) continue;  // a block only partly covered is checked in full
+    if (first == skipped && first + size <= exact) {
+      skipped = first + size;
+      continue;
+    }
     scaling_->apply_block(k, ScalingOperator::H, d.z.segment(first, size), Hz.segment(first, size));
   }
   e.z = r.z - (problem_.G * d.x - Hz);
-  for (std::size_t k = 0; k < scaling_->num_cones(); ++k) {
-    const Index first = scaling_->offset(k), size = scaling_->cones()[k].size();
-    if (first + size <= exact) e.z.segment(first, size).setZero();
-  }
+  e.z.head(skipped).setZero();
 }
 
 // Refinement: d <- d + B^{-1}(r - K0 d) while the residual falls by at least stop_ratio and is
