@@ -40,6 +40,13 @@ class Cone {
   virtual void jordan_division(ConstVectorRef lambda, ConstVectorRef v, VectorRef out) const = 0;
   // sup { alpha >= 0 : v + alpha dv in K } for v in int K (+inf if the ray stays in K).
   virtual double max_step(ConstVectorRef v, ConstVectorRef dv) const = 0;
+  // What the engine's step needs: some alpha <= max_step(v, dv) with v + alpha dv in int K
+  // verified, short of max_step by about 1e-3 relative at most. The PSD cone gets it from a few
+  // O(n^2) Lanczos steps and one Cholesky test instead of an O(n^3) tridiagonalisation, and
+  // falls back to max_step when the test fails. Default: max_step itself.
+  virtual double max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv) const {
+    return max_step(v, dv);
+  }
 };
 
 std::unique_ptr<Cone> make_nonnegative_cone(Index dim);

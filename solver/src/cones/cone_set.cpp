@@ -69,4 +69,14 @@ double ConeSet::max_step(ConstVectorRef v, ConstVectorRef dv) const {
   return alpha;
 }
 
+double ConeSet::max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv) const {
+  double alpha = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < cones_.size(); ++k) {
+    const Index o = offsets_[k], size = specs_[k].size();
+    alpha =
+        std::min(alpha, cones_[k]->max_step_lower_bound(v.segment(o, size), dv.segment(o, size)));
+  }
+  return alpha;
+}
+
 }  // namespace qshape::solver::detail

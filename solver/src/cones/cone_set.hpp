@@ -25,6 +25,8 @@ class ConeSet {
   void jordan_product(ConstVectorRef u, ConstVectorRef v, VectorRef out) const;
   void jordan_division(ConstVectorRef lambda, ConstVectorRef v, VectorRef out) const;
   double max_step(ConstVectorRef v, ConstVectorRef dv) const;  // +inf if unbounded
+  // min over the cones of Cone::max_step_lower_bound: a verified step, at most ~1e-3 short.
+  double max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv) const;
 
  private:
   std::vector<ConeSpec> specs_;

@@ -1,12 +1,14 @@
 // The cone of positive semidefinite n x n matrices, in svec coordinates (see problem.hpp).
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 #include "cones/cone.hpp"
+#include "dense/lanczos.hpp"
 #include "dense/symmetric_eigen.hpp"
 
 namespace qshape::solver::detail {
@@ -57,6 +59,32 @@ double step_to_boundary(const Matrix& m) {
   const double smallest = smallest_eigenvalue(m, EigenvalueAccuracy::absolute);
   if (std::isnan(smallest)) return 0.0;
   return smallest < 0.0 ? -1.0 / smallest : std::numeric_limits<double>::infinity();
+}
+
+// max_step_lower_bound: the Lanczos tolerance (the step falls short by about this, relative),
+// its cap on the steps (past ~n/8 products a tridiagonalisation costs less) and the order from
+// which it pays. Measured here, 7-10 steps are typical; at order 34 they and the Cholesky test
+// cost what dsyevr does, at 130 a fifth, at 514 a twentieth.
+constexpr double kStepLanczosTolerance = 1e-3;
+constexpr Index kStepLanczosMinOrder = 48;
+int step_lanczos_cap(Index n) {
+  return static_cast<int>(std::max<Index>(12, n / 8));
+}
+
+// A verified step from the Lanczos estimate (theta, r) of lambda_min(M), with I + alpha M
+// congruent to the cone point at alpha: beta = 1 / (r - theta) would be the boundary step if
+// lambda_min were theta - r, at or below which the estimate puts it; `interior_at(beta)` (a
+// Cholesky factorisation) confirms it, since {alpha : I + alpha M >= 0} is an interval from 0.
+// Nothing when Lanczos did not converge, saw no negative eigenvalue (the step may be +inf) or
+// the test fails (it missed the extreme direction): the caller computes the exact step.
+template <class InteriorTest>
+std::optional<double> verified_step(const LanczosEstimate& estimate, InteriorTest interior_at) {
+  if (!estimate.converged) return std::nullopt;
+  const double lower = estimate.value - estimate.residual;
+  if (!(lower < 0.0)) return std::nullopt;
+  const double beta = -1.0 / lower;
+  if (!std::isfinite(beta) || !interior_at(beta)) return std::nullopt;
+  return beta;
 }
 
 // B B' for square B, both triangles filled (the lower one mirrored: exactly symmetric). A full
@@ -179,6 +207,45 @@ class PsdCone final : public Cone {
     const Matrix X = L.solve(smat(dv, n_));           // L^{-1} dV
     const Matrix M = L.solve(Matrix(X.transpose()));  // L^{-1} dV L^{-T}
     return step_to_boundary(0.5 * (M + M.transpose()));
+  }
+
+  // max_step's congruence by products only: M q = D^{-1/2} dV D^{-1/2} q for a diagonal V,
+  // L^{-1} dV L^{-T} q otherwise; the test factors V + beta dV itself.
+  double max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv) const override {
+    if (n_ < kStepLanczosMinOrder) return max_step(v, dv);
+    const int cap = step_lanczos_cap(n_);
+    const Matrix dV = smat(dv, n_);
+    if (!dV.allFinite()) return 0.0;
+    if (is_diagonal_svec(v, n_)) {
+      const Vector d = diagonal_of_svec(v, n_);
+      if (!(d.minCoeff() > 0.0)) return 0.0;
+      const Vector d_inv_sqrt = d.cwiseSqrt().cwiseInverse();
+      const Matrix M = d_inv_sqrt.asDiagonal() * dV * d_inv_sqrt.asDiagonal();
+      const LanczosEstimate estimate = lanczos_smallest_eigenvalue(
+          [&](const Vector& x, Vector& y) { y.noalias() = M.selfadjointView<Eigen::Lower>() * x; },
+          n_, kStepLanczosTolerance, cap);
+      const auto beta = verified_step(estimate, [&](double alpha) {
+        Matrix at = alpha * M;
+        at.diagonal().array() += 1.0;
+        return Eigen::LLT<Matrix>(at).info() == Eigen::Success;
+      });
+      return beta ? *beta : step_to_boundary(M);
+    }
+    const Matrix V = smat(v, n_);
+    Eigen::LLT<Matrix> chol(V);
+    if (chol.info() != Eigen::Success) return 0.0;
+    const Matrix L = chol.matrixL();
+    const LanczosEstimate estimate = lanczos_smallest_eigenvalue(
+        [&](const Vector& x, Vector& y) {
+          const Vector t = L.transpose().triangularView<Eigen::Upper>().solve(x);
+          const Vector u = dV.selfadjointView<Eigen::Lower>() * t;
+          y = L.triangularView<Eigen::Lower>().solve(u);
+        },
+        n_, kStepLanczosTolerance, cap);
+    const auto beta = verified_step(estimate, [&](double alpha) {
+      return Eigen::LLT<Matrix>(V + alpha * dV).info() == Eigen::Success;
+    });
+    return beta ? *beta : max_step(v, dv);
   }
 
  private:

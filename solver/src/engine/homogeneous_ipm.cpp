@@ -231,18 +231,19 @@ void HomogeneousIpm::scale_direction(Direction& d) const {
   scaling_.apply(ScalingOperator::W_inverse_transpose, d.ds, d.ds_scaled);
 }
 
-// Largest alpha keeping s, z in K and tau, kappa >= 0 (exact per cone, see cones/).
+// The step to the boundary of s, z in K and tau, kappa >= 0: per cone a verified lower bound at
+// most ~1e-3 short of it (Cone::max_step_lower_bound), which the step fraction dwarfs.
 double HomogeneousIpm::max_step(const Direction& d) const {
-  return limit_by_tau_kappa(d,
-                            std::min(cones_.max_step(it_.s, d.ds), cones_.max_step(it_.z, d.dz)));
+  return limit_by_tau_kappa(d, std::min(cones_.max_step_lower_bound(it_.s, d.ds),
+                                        cones_.max_step_lower_bound(it_.z, d.dz)));
 }
 
 // The same from the scaled directions (scale_direction): s + alpha ds in K <=> lambda + alpha
 // W^{-T} ds in K, as W^{-T} maps K onto K, and lambda is diagonal in the PSD blocks, so no
 // Cholesky factor is needed. Used for the predictor, whose step only sets sigma.
 double HomogeneousIpm::max_step_scaled(const Direction& d) const {
-  return limit_by_tau_kappa(
-      d, std::min(cones_.max_step(lambda_, d.ds_scaled), cones_.max_step(lambda_, d.dz_scaled)));
+  return limit_by_tau_kappa(d, std::min(cones_.max_step_lower_bound(lambda_, d.ds_scaled),
+                                        cones_.max_step_lower_bound(lambda_, d.dz_scaled)));
 }
 
 // min(alpha, the largest step keeping tau, kappa >= 0).
