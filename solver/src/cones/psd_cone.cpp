@@ -63,8 +63,9 @@ double step_to_boundary(const Matrix& m) {
 
 // max_step_lower_bound: the Lanczos tolerance (the step falls short by about this, relative),
 // its cap on the steps (past ~n/8 products a tridiagonalisation costs less) and the order from
-// which it pays. Measured here, 7-10 steps are typical; at order 34 they and the Cholesky test
-// cost what dsyevr does, at 130 a fifth, at 514 a twentieth.
+// which it pays. Measured here on the engine's own step matrices, 4-10 steps are typical; with
+// the Cholesky test they cost 0.6 of dsyevr at order 34, a quarter at 130 and a fifth at 514
+// (where the test is most of it), and a non-diagonal point saves its two triangular solves.
 constexpr double kStepLanczosTolerance = 1e-3;
 constexpr Index kStepLanczosMinOrder = 48;
 int step_lanczos_cap(Index n) {
