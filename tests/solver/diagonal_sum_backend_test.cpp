@@ -252,9 +252,9 @@ TEST_CASE("diagonal_sum backend: KKT solves equal the dense K0 solve", "[solver]
       {{6, 2, {3, 3}, 0}, Method::direct},
       {{12, 1, {3}, 2}, Method::direct},
       {{4, 1, {3, 3, 3, 3}, 3}, Method::low_rank},
-      {{5, 0, {4, 3, 3}, 4}, Method::direct},
-      {{9, 3, {3, 3, 3, 3}, 0}, Method::direct},
-      // Many cone rows against a small leading block: Z by the QR of its low-rank part.
+      {{5, 0, {4, 3, 3}, 4}, Method::low_rank},
+      {{9, 3, {3, 3, 3, 3}, 0}, Method::low_rank},
+      // Many cone rows against a small leading block: Z by the QR of Ld^{-1} A_E.
       {{3, 1, std::vector<Index>(12, 3), 1}, Method::low_rank},
       {{5, 2, {4, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3}, 2}, Method::low_rank},
   };

@@ -64,9 +64,11 @@ DiagonalSumBackend::ConeBlockMethod DiagonalSumBackend::choose_cone_block_method
   const double e = static_cast<double>(cone_rows);
   const double b = static_cast<double>(leading + 1);
   const double p = static_cast<double>(equality_rows);
-  // Flops of forming and factoring Z, then Z^{-1} U, against those of the QR and its applications.
-  const double direct = 2.0 * e * e * b + e * e * e / 3.0 + 2.0 * e * e * p;
-  const double low_rank = 2.0 * b * b * b + 4.0 * e * b * b + 8.0 * e * b * p;
+  // Flops of forming and factoring Z, U = A_E Kd' and U'Z^{-1}U, against those of the QR of
+  // Ld^{-1} A_E, forming and factoring C C', G = C^{-1} R Kd' and G'G (factor_low_rank).
+  const double direct = 2.0 * e * b * b + 2.0 * e * e * b + e * e * e / 3.0 + 2.0 * e * b * p +
+                        2.0 * e * e * p + 2.0 * e * p * p;
+  const double low_rank = 2.0 * e * b * b + 6.0 * b * b * b + 2.0 * b * b * p + 2.0 * b * p * p;
   return direct <= low_rank ? ConeBlockMethod::direct : ConeBlockMethod::low_rank;
 }
 
@@ -90,8 +92,17 @@ bool DiagonalSumBackend::factor_with(const ConeScaling& scaling, double dd) {
     if (method_ == ConeBlockMethod::low_rank && !factor_low_rank(scaling, dd))
       method_ = ConeBlockMethod::direct;
     if (method_ == ConeBlockMethod::direct && !factor_direct(scaling, dd)) return false;
-    coupling_.noalias() = rows.cone_rows * kd_t_;  // U
-    s.noalias() -= coupling_.transpose() * apply_cone_block_inverse(coupling_);
+    // S -= U' Z^{-1} U with U = A_E Kd', i.e. Kd (A_E' Z^{-1} A_E) Kd'.
+    if (method_ == ConeBlockMethod::direct) {
+      const Eigen::MatrixXd u = rows.cone_rows * kd_t_;
+      s.noalias() -= u.transpose() * z_factor_.solve(u);
+    } else {
+      // Ld^{-1} U = Q [R Kd'; 0], so U'Z^{-1}U = G'G with G = C^{-1} R Kd': solved with U's
+      // own columns, not by sandwiching A_E'Z^{-1}A_E (about Gamma_bb^{-1}) between Kd ~ Gamma.
+      Eigen::MatrixXd g = low_rank_r_ * kd_t_;
+      inner_factor_.matrixL().solveInPlace(g);
+      s.noalias() -= g.transpose() * g;
+    }
   }
   schur_factor_.compute(s);
   return schur_factor_.info() == Eigen::Success;
@@ -111,12 +122,13 @@ bool DiagonalSumBackend::factor_direct(const ConeScaling& scaling, double dd) {
   return z_factor_.info() == Eigen::Success;
 }
 
-// Ld_k Ld_k' = H_k + dd I per cone, F F' = Gamma_bb, Q R = Ld^{-1} A_E F, and I + R R'.
+// Ld_k Ld_k' = H_k + dd I per cone and the Householder QR Ld^{-1} A_E = Q [R; 0], so that
+//   Z = Ld (I + Ld^{-1} A_E Gamma_bb A_E' Ld^{-T}) Ld' = Ld Q blockdiag(C C', I) Q' Ld'
+// with C C' = I + R Gamma_bb R' (r x r, r = min(|E|, L + 1)). Q is orthogonal and C C' >= I,
+// so nothing is subtracted and Gamma_bb, however ill-conditioned, is never inverted or factored.
 bool DiagonalSumBackend::factor_low_rank(const ConeScaling& scaling, double dd) {
   const DiagonalSumRows& rows = *rows_;
-  const Eigen::LLT<Eigen::MatrixXd> gamma_factor(gamma_bb_);
-  if (gamma_factor.info() != Eigen::Success) return false;
-  Eigen::MatrixXd y = rows.cone_rows * gamma_factor.matrixL();  // A_E F
+  Eigen::MatrixXd y = rows.cone_rows;  // becomes Ld^{-1} A_E
   d_factors_.resize(rows.other_cones.size());
   for (std::size_t k = 0; k < rows.other_cones.size(); ++k) {
     Eigen::MatrixXd h = scaling.dense_block(k + 1, ScalingOperator::H);
@@ -129,30 +141,44 @@ bool DiagonalSumBackend::factor_low_rank(const ConeScaling& scaling, double dd) 
   }
   low_rank_qr_.compute(y);
   const Index rank = std::min(y.rows(), y.cols());
-  const Eigen::MatrixXd r = low_rank_qr_.matrixQR().topRows(rank).triangularView<Eigen::Upper>();
+  low_rank_r_ = low_rank_qr_.matrixQR().topRows(rank).triangularView<Eigen::Upper>();
   Eigen::MatrixXd inner = Eigen::MatrixXd::Identity(rank, rank);
-  inner.noalias() += r * r.transpose();
+  inner.noalias() += low_rank_r_ * gamma_bb_ * low_rank_r_.transpose();
   inner_factor_.compute(inner);
   return inner_factor_.info() == Eigen::Success;
 }
 
-Eigen::MatrixXd DiagonalSumBackend::apply_cone_block_inverse(const Eigen::MatrixXd& x) const {
-  if (method_ == ConeBlockMethod::direct) return z_factor_.solve(x);
-  // Z^{-1} = Ld^{-T} Q blockdiag((I + R R')^{-1}, I) Q' Ld^{-1}.
-  Eigen::MatrixXd t = x;
+// (Q' Ld^{-1} x) of the low-rank form: the cone-row vector in Q's coordinates.
+Eigen::VectorXd DiagonalSumBackend::low_rank_coordinates(const Eigen::VectorXd& x) const {
+  Eigen::VectorXd t = x;
   for (std::size_t k = 0; k < d_factors_.size(); ++k) {
     const Index o = cone_block_offsets_[k], size = d_factors_[k].rows();
-    d_factors_[k].triangularView<Eigen::Lower>().solveInPlace(t.middleRows(o, size));
+    d_factors_[k].triangularView<Eigen::Lower>().solveInPlace(t.segment(o, size));
   }
   t.applyOnTheLeft(low_rank_qr_.householderQ().adjoint());
+  return t;
+}
+
+Eigen::VectorXd DiagonalSumBackend::cone_block_solve(const Eigen::VectorXd& x) const {
+  if (method_ == ConeBlockMethod::direct) return z_factor_.solve(x);
+  // Z^{-1} = Ld^{-T} Q blockdiag((C C')^{-1}, I) Q' Ld^{-1}.
+  Eigen::VectorXd t = low_rank_coordinates(x);
   const Index rank = inner_factor_.rows();
-  t.topRows(rank) = inner_factor_.solve(t.topRows(rank));
+  t.head(rank) = inner_factor_.solve(t.head(rank));
   t.applyOnTheLeft(low_rank_qr_.householderQ());
   for (std::size_t k = 0; k < d_factors_.size(); ++k) {
     const Index o = cone_block_offsets_[k], size = d_factors_[k].rows();
-    d_factors_[k].transpose().triangularView<Eigen::Upper>().solveInPlace(t.middleRows(o, size));
+    d_factors_[k].transpose().triangularView<Eigen::Upper>().solveInPlace(t.segment(o, size));
   }
   return t;
+}
+
+Eigen::VectorXd DiagonalSumBackend::cone_rows_adjoint_solve(const Eigen::VectorXd& x) const {
+  if (method_ == ConeBlockMethod::direct) return rows_->cone_rows.transpose() * z_factor_.solve(x);
+  // A_E' Z^{-1} = R' [ (C C')^{-1}  0 ] Q' Ld^{-1}  (A_E' Ld^{-T} Q = [R' 0]).
+  const Eigen::VectorXd t = low_rank_coordinates(x);
+  const Index rank = inner_factor_.rows();
+  return low_rank_r_.transpose() * inner_factor_.solve(t.head(rank));
 }
 
 void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx,
@@ -171,17 +197,19 @@ void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector&
   const Vector coordinates = basis_coordinates(t);
   const Vector rhs_d = rows.equality * coordinates - ry;
 
+  // The cone rows through U = A_E Kd': U'Z^{-1} r = Kd (A_E' Z^{-1} r), U dy = A_E (Kd' dy).
   Vector w_e;
   Vector rhs_s = rhs_d;
   Vector rhs_e;
   if (cone_rows > 0) {
     rhs_e = rows.cone_rows * coordinates.tail(L + 1) - rz.tail(cone_rows);
-    rhs_s.noalias() -= coupling_.transpose() * apply_cone_block_inverse(rhs_e);
+    rhs_s.noalias() -= kd_t_.transpose() * cone_rows_adjoint_solve(rhs_e);
   }
   dy = schur_factor_.solve(rhs_s);
   Vector dual_coordinates = rows.equality.transpose() * dy;
   if (cone_rows > 0) {
-    w_e = apply_cone_block_inverse(rhs_e - coupling_ * dy);
+    const Vector kd_dy = kd_t_ * dy;
+    w_e = cone_block_solve(rhs_e - rows.cone_rows * kd_dy);
     dual_coordinates.tail(L + 1).noalias() += rows.cone_rows.transpose() * w_e;
   }
 

@@ -11,13 +11,15 @@
 // their block Z = H_E + dd I + A_E Gamma_bb A_E' is block diagonal plus a term of rank <= L + 1.
 // It is eliminated (ConeBlockMethod) by
 //   direct     a dense Cholesky of Z: about |E|^2 (2 L + |E| / 3) flops, cheapest for few rows;
-//   low_rank   with D = blockdiag(H_k + dd I) = Ld Ld' (3 x 3 blocks), Gamma_bb = F F' and a
-//              Householder QR  Ld^{-1} A_E F = Q [R; 0]:
-//                  Z = Ld Q blockdiag(I + R R', I) Q' Ld',
-//              so Z^{-1} costs O(|E| L) per column and its factorisation O(|E| L^2): linear in
-//              the number of magnitude bounds. Q is orthogonal, so nothing is subtracted (the
-//              Woodbury form D^{-1} - D^{-1} Y (I + Y'D^{-1}Y)^{-1} Y'D^{-1} lost all accuracy
-//              once the H_k grew ill-conditioned near the solution).
+//   low_rank   with D = blockdiag(H_k + dd I) = Ld Ld' (3 x 3 blocks) and a Householder QR
+//              Ld^{-1} A_E = Q [R; 0]:
+//                  Z = Ld Q blockdiag(C C', I) Q' Ld',  C C' = I + R Gamma_bb R',
+//              so Z^{-1} costs O(|E| L) per vector, its factorisation O(|E| L^2) (the QR) and
+//              U'Z^{-1}U = G'G, G = C^{-1} R Kd', O(L^2 p): linear in the number of magnitude
+//              bounds. Q is orthogonal and C C' >= I, so nothing is subtracted and
+//              Gamma_bb is never factored (the Woodbury form D^{-1} - D^{-1} Y (I +
+//              Y'D^{-1}Y)^{-1} Y'D^{-1} lost all accuracy once the H_k grew ill-conditioned
+//              near the solution).
 // Then S = M_DD + dd I - U' Z^{-1} U (U = A_E Kd') is factored by a dense Cholesky.
 // Then dz_X = B~'w - rx~,  dx = -(rz_X + H_X dz_X) ./ d.
 // The PSD rows are solved exactly (no regularisation); the engine refines against K0.
@@ -57,8 +59,10 @@ class DiagonalSumBackend final : public KktBackend {
   bool factor_with(const ConeScaling& scaling, double dual_regularization);
   bool factor_direct(const ConeScaling& scaling, double dd);
   bool factor_low_rank(const ConeScaling& scaling, double dd);
-  // Z^{-1} X for |E| x c blocks X, by the last factorisation.
-  Eigen::MatrixXd apply_cone_block_inverse(const Eigen::MatrixXd& x) const;
+  // Z^{-1} x and A_E' Z^{-1} x for cone-row vectors x, by the last factorisation.
+  Eigen::VectorXd cone_block_solve(const Eigen::VectorXd& x) const;
+  Eigen::VectorXd cone_rows_adjoint_solve(const Eigen::VectorXd& x) const;
+  Eigen::VectorXd low_rank_coordinates(const Eigen::VectorXd& x) const;  // Q' Ld^{-1} x
 
   std::optional<DiagonalSumRows> rows_;
   std::optional<DiagonalSumGram> gram_;
@@ -66,12 +70,13 @@ class DiagonalSumBackend final : public KktBackend {
   ConeBlockMethod method_ = ConeBlockMethod::none;
   Eigen::LLT<Eigen::MatrixXd> z_factor_;  // cone block Z
   std::vector<Index> cone_block_offsets_;
-  Eigen::MatrixXd coupling_;  // U = A_E Kd', |E| x p
   Eigen::LLT<Eigen::MatrixXd> schur_factor_;
   Eigen::MatrixXd kd_t_, gamma_bb_;  // Kd' and Gamma_bb of the last factorisation
-  // low_rank: the Cholesky factors Ld_k, the QR of Ld^{-1} A_E F and the factor of I + R R'.
+  // low_rank: the Cholesky factors Ld_k, the QR of Ld^{-1} A_E (and its R), the factor C of
+  // I + R Gamma_bb R'.
   std::vector<Eigen::MatrixXd> d_factors_;
   Eigen::HouseholderQR<Eigen::MatrixXd> low_rank_qr_;
+  Eigen::MatrixXd low_rank_r_;
   Eigen::LLT<Eigen::MatrixXd> inner_factor_;
   Regularization used_;
 };
