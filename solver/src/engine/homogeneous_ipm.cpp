@@ -222,13 +222,16 @@ void HomogeneousIpm::solve_direction(double eta, const Vector& w_lambda_div, dou
   d.ds = -eta * res_.rz - P.G * d.dx + d.dtau * P.h;
 }
 
-// W dz and W^{-T} ds: only the predictor needs them (Mehrotra's second-order term).
+// W dz and W^{-T} ds of the predictor (its step length and Mehrotra's second-order term).
+// Its complementarity row lambda o (W dz + W^{-T} ds) = -lambda o lambda gives
+// W^{-T} ds = -lambda - W dz (Jordan division by lambda is unique), which saves one product
+// with the scaling per iteration; the two differ by the KKT solve's residual only, which these
+// heuristics do not feel.
 void HomogeneousIpm::scale_direction(Direction& d) const {
   const Index m = scaled_.num_cone_rows();
   d.dz_scaled.resize(m);
   scaling_.apply(ScalingOperator::W, d.dz, d.dz_scaled);
-  d.ds_scaled.resize(m);
-  scaling_.apply(ScalingOperator::W_inverse_transpose, d.ds, d.ds_scaled);
+  d.ds_scaled = -lambda_ - d.dz_scaled;
 }
 
 // The step to the boundary of s, z in K and tau, kappa >= 0: per cone a verified lower bound at
