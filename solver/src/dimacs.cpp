@@ -24,8 +24,9 @@ std::array<double, 6> dimacs_errors(const ConicProblem& problem, const Vector& x
   const double by_hz = problem.b.dot(y) + problem.h.dot(z);
   const double objective_scale = 1.0 + std::abs(cx) + std::abs(by_hz);
   const detail::ConeSet cones(problem.cones);
-  const double s_margin = problem.cones.empty() ? 0.0 : cones.margin(s);
-  const double z_margin = problem.cones.empty() ? 0.0 : cones.margin(z);
+  // Only a violation enters the errors: no eigenvalue for a point inside K.
+  const double s_margin = problem.cones.empty() ? 0.0 : cones.margin_if_outside(s);
+  const double z_margin = problem.cones.empty() ? 0.0 : cones.margin_if_outside(z);
   std::array<double, 6> err{};
   err[0] = primal_residual / (1.0 + bh_1);
   err[1] = std::max(0.0, -s_margin) / (1.0 + bh_1);

@@ -29,6 +29,9 @@ class Cone {
   virtual void unit_element(VectorRef e) const = 0;
   // Smallest spectral value of v: min v_i, t - ||u||, lambda_min(smat(v)). v in int K <=> > 0.
   virtual double margin(ConstVectorRef v) const = 0;
+  // v in int K, as margin(v) > 0 decides it; the PSD cone by a Cholesky factorisation (the test
+  // the engine's scaling applies) instead of an eigenvalue to full relative accuracy.
+  virtual bool in_interior(ConstVectorRef v) const { return margin(v) > 0.0; }
 
   // NT scaling of the interior pair (s, z): fills `block` and lambda = W z. Returns false (and
   // leaves block unspecified) when s or z is not strictly inside the cone numerically.

@@ -60,6 +60,12 @@ void ConeSet::jordan_division(ConstVectorRef lambda, ConstVectorRef v, VectorRef
   }
 }
 
+double ConeSet::margin_if_outside(ConstVectorRef v) const {
+  for (std::size_t k = 0; k < cones_.size(); ++k)
+    if (!cones_[k]->in_interior(v.segment(offsets_[k], specs_[k].size()))) return margin(v);
+  return std::numeric_limits<double>::infinity();
+}
+
 double ConeSet::max_step(ConstVectorRef v, ConstVectorRef dv) const {
   double alpha = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < cones_.size(); ++k) {

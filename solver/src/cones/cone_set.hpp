@@ -17,6 +17,10 @@ class ConeSet {
 
   void unit_element(VectorRef e) const;
   double margin(ConstVectorRef v) const;  // +inf without cones
+  // margin(v) when v is not in int K, +inf when it is: for the checks that only need the value of
+  // a violation (end of a solve, DIMACS errors), at the price of a Cholesky factorisation per PSD
+  // block instead of an eigenvalue when v is inside (the usual case).
+  double margin_if_outside(ConstVectorRef v) const;
   // Moves v into int K, as CVXOPT's starting point: v += (1 + a) e when a = -margin(v) >= 0.
   void shift_to_interior(VectorRef v) const;
   // NT scaling of all cones; false when some (s, z) block is not interior.

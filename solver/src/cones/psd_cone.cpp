@@ -111,6 +111,11 @@ class PsdCone final : public Cone {
     return smallest_eigenvalue(smat(v, n_), EigenvalueAccuracy::relative);
   }
 
+  bool in_interior(ConstVectorRef v) const override {
+    const Matrix m = smat(v, n_);
+    return m.allFinite() && Eigen::LLT<Matrix>(m).info() == Eigen::Success;
+  }
+
   // NT scaling: S = Ls Ls', Z = Lz Lz', and the singular values l (right vectors V) of
   // P = Lz'Ls; then
   //   R = Ls V diag(l)^{-1/2},  R^{-1} = diag(l)^{-1/2} U' Lz'  (U the left vectors),

@@ -55,8 +55,8 @@ PolishedPoint polish_feasibility(const ConicProblem& P, const ConeSet& cones, Kk
   kkt.solve(rhs, d);
   out.x = point.x + d.x;
   out.s = x_slack(P, out.x, tau);
-  out.primal = out.x.allFinite() && cones.margin(out.s) > 0.0 ? PolishOutcome::projected
-                                                              : PolishOutcome::left_cone;
+  out.primal = out.x.allFinite() && cones.margin_if_outside(out.s) > 0.0 ? PolishOutcome::projected
+                                                                         : PolishOutcome::left_cone;
 
   // Dual: K0 (., dy, dz) = (-rx, 0, 0).
   rhs.x = -(P.A.transpose() * point.y + P.G.transpose() * point.z + tau * P.c);
@@ -65,7 +65,7 @@ PolishedPoint polish_feasibility(const ConicProblem& P, const ConeSet& cones, Kk
   kkt.solve(rhs, d);
   out.y = point.y + d.y;
   out.z = point.z + d.z;
-  out.dual = out.y.allFinite() && out.z.allFinite() && cones.margin(out.z) > 0.0
+  out.dual = out.y.allFinite() && out.z.allFinite() && cones.margin_if_outside(out.z) > 0.0
                  ? PolishOutcome::projected
                  : PolishOutcome::left_cone;
   return out;
@@ -73,7 +73,7 @@ PolishedPoint polish_feasibility(const ConicProblem& P, const ConeSet& cones, Kk
 
 XConeCheck check_x_in_cone(const PolishContext& context, const Iterate& point) {
   XConeCheck check;
-  check.margin = context.cones.margin(x_slack(context.scaled, point.x, point.tau));
+  check.margin = context.cones.margin_if_outside(x_slack(context.scaled, point.x, point.tau));
   if (!(check.margin < 0.0)) return check;
   // The violation in the units of the primal residual (solve.hpp): the smallest eigenvalue of
   // h - G x of the unscaled problem over max(1, ||h||). Eg is constant on SOC and PSD blocks, so
@@ -131,7 +131,7 @@ PolishChoice choose_polished_point(const PolishContext& context, const Iterate& 
     }
     // A projected x has s+ = h tau - G x strictly inside K (polish_feasibility).
     const XConeCheck x_check =
-        v.primal ? XConeCheck{context.cones.margin(polished.s), 0.0} : unpolished;
+        v.primal ? XConeCheck{context.cones.margin_if_outside(polished.s), 0.0} : unpolished;
     c.x_margin = x_check.margin;
     c.level = solved_level(tested, x_check.violation, context.options);
     c.what = v.what;

@@ -65,13 +65,14 @@ struct PolishChoice {
   Iterate point;
   Metrics metrics;
   SolvedLevel level = SolvedLevel::none;  // with the cone violation of x as a primal residual
-  double x_margin = 0.0;                  // smallest eigenvalue of h tau - G x (scaled problem)
-  std::string what;                       // "x projected", ...; empty for the unchanged point
+  double x_margin = 0.0;  // ConeSet::margin_if_outside(h tau - G x) (scaled problem)
+  std::string what;       // "x projected", ...; empty for the unchanged point
 };
 
-// Cone membership of x: the smallest eigenvalue of h tau - G x (scaled problem) and, when it is
-// negative, the violation in the units of the primal residual of solve.hpp (unscaled problem:
-// -lambda_min(h - G x) / max(1, ||h||)); 0 otherwise.
+// Cone membership of x: ConeSet::margin_if_outside(h tau - G x) (scaled problem: +inf inside
+// K, else the smallest eigenvalue) and, when it is negative, the violation in the units of the
+// primal residual of solve.hpp (unscaled problem: -lambda_min(h - G x) / max(1, ||h||)); 0
+// otherwise.
 struct XConeCheck {
   double margin = 0.0;
   double violation = 0.0;

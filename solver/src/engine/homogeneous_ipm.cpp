@@ -568,7 +568,7 @@ SolveResult HomogeneousIpm::finish(SolverStatus status, const std::string& messa
     result.z = u.z / it_.tau;
     result.s = u.s / it_.tau;
     // The iterate's s differs from the slack of x by the residual: say when x itself is outside K.
-    const double margin = cone_margin(problem_.cones, problem_.h - problem_.G * result.x);
+    const double margin = cones_.margin_if_outside(problem_.h - problem_.G * result.x);
     if (margin < 0.0)
       result.message +=
           fmt::format("; x violates h - G x in K (smallest eigenvalue {:.2e})", margin);
