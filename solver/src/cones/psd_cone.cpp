@@ -207,12 +207,9 @@ class PsdCone final : public Cone {
       const Matrix M = d_inv_sqrt.asDiagonal() * smat(dv, n_) * d_inv_sqrt.asDiagonal();
       return step_to_boundary(M);
     }
-    Eigen::LLT<Matrix> chol(smat(v, n_));
+    const Eigen::LLT<Matrix> chol(smat(v, n_));
     if (chol.info() != Eigen::Success) return 0.0;
-    const auto L = chol.matrixL();
-    const Matrix X = L.solve(smat(dv, n_));           // L^{-1} dV
-    const Matrix M = L.solve(Matrix(X.transpose()));  // L^{-1} dV L^{-T}
-    return step_to_boundary(0.5 * (M + M.transpose()));
+    return step_with_factor(chol.matrixL(), smat(dv, n_));
   }
 
   // max_step's congruence by products only: M q = D^{-1/2} dV D^{-1/2} q for a diagonal V,
@@ -238,7 +235,7 @@ class PsdCone final : public Cone {
       return beta ? *beta : step_to_boundary(M);
     }
     const Matrix V = smat(v, n_);
-    Eigen::LLT<Matrix> chol(V);
+    const Eigen::LLT<Matrix> chol(V);
     if (chol.info() != Eigen::Success) return 0.0;
     const Matrix L = chol.matrixL();
     const LanczosEstimate estimate = lanczos_smallest_eigenvalue(
@@ -251,10 +248,18 @@ class PsdCone final : public Cone {
     const auto beta = verified_step(estimate, [&](double alpha) {
       return Eigen::LLT<Matrix>(V + alpha * dV).info() == Eigen::Success;
     });
-    return beta ? *beta : max_step(v, dv);
+    return beta ? *beta : step_with_factor(L, dV);
   }
 
  private:
+  // The exact step for V = L L': -1 / lambda_min(L^{-1} dV L^{-T}) (see max_step).
+  static double step_with_factor(const Matrix& L, const Matrix& dV) {
+    const auto lower = L.triangularView<Eigen::Lower>();
+    const Matrix X = lower.solve(dV);                     // L^{-1} dV
+    const Matrix M = lower.solve(Matrix(X.transpose()));  // L^{-1} dV L^{-T}
+    return step_to_boundary(0.5 * (M + M.transpose()));
+  }
+
   Index n_;
 };
 
