@@ -203,9 +203,7 @@ class PsdCone final : public Cone {
     if (is_diagonal_svec(v, n_)) {
       const Vector d = diagonal_of_svec(v, n_);
       if (!(d.minCoeff() > 0.0)) return 0.0;
-      const Vector d_inv_sqrt = d.cwiseSqrt().cwiseInverse();
-      const Matrix M = d_inv_sqrt.asDiagonal() * smat(dv, n_) * d_inv_sqrt.asDiagonal();
-      return step_to_boundary(M);
+      return step_to_boundary(diagonal_congruence(d, smat(dv, n_)));
     }
     const Eigen::LLT<Matrix> chol(smat(v, n_));
     if (chol.info() != Eigen::Success) return 0.0;
@@ -222,8 +220,7 @@ class PsdCone final : public Cone {
     if (is_diagonal_svec(v, n_)) {
       const Vector d = diagonal_of_svec(v, n_);
       if (!(d.minCoeff() > 0.0)) return 0.0;
-      const Vector d_inv_sqrt = d.cwiseSqrt().cwiseInverse();
-      const Matrix M = d_inv_sqrt.asDiagonal() * dV * d_inv_sqrt.asDiagonal();
+      const Matrix M = diagonal_congruence(d, dV);
       const LanczosEstimate estimate = lanczos_smallest_eigenvalue(
           [&](const Vector& x, Vector& y) { y.noalias() = M.selfadjointView<Eigen::Lower>() * x; },
           n_, kStepLanczosTolerance, cap);
@@ -252,6 +249,12 @@ class PsdCone final : public Cone {
   }
 
  private:
+  // D^{-1/2} dV D^{-1/2} for V = diag(d): the matrix of the step test at a diagonal point.
+  static Matrix diagonal_congruence(const Vector& d, const Matrix& dV) {
+    const Vector d_inv_sqrt = d.cwiseSqrt().cwiseInverse();
+    return d_inv_sqrt.asDiagonal() * dV * d_inv_sqrt.asDiagonal();
+  }
+
   // The exact step for V = L L': -1 / lambda_min(L^{-1} dV L^{-T}) (see max_step).
   static double step_with_factor(const Matrix& L, const Matrix& dV) {
     const auto lower = L.triangularView<Eigen::Lower>();
