@@ -66,23 +66,21 @@ double ConeSet::margin_if_outside(ConstVectorRef v) const {
   return std::numeric_limits<double>::infinity();
 }
 
-double ConeSet::max_step(ConstVectorRef v, ConstVectorRef dv) const {
+double ConeSet::smallest_step(ConstVectorRef v, ConstVectorRef dv, StepOfCone step) const {
   double alpha = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < cones_.size(); ++k) {
     const Index o = offsets_[k], size = specs_[k].size();
-    alpha = std::min(alpha, cones_[k]->max_step(v.segment(o, size), dv.segment(o, size)));
+    alpha = std::min(alpha, ((*cones_[k]).*step)(v.segment(o, size), dv.segment(o, size)));
   }
   return alpha;
 }
 
+double ConeSet::max_step(ConstVectorRef v, ConstVectorRef dv) const {
+  return smallest_step(v, dv, &Cone::max_step);
+}
+
 double ConeSet::max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv) const {
-  double alpha = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < cones_.size(); ++k) {
-    const Index o = offsets_[k], size = specs_[k].size();
-    alpha =
-        std::min(alpha, cones_[k]->max_step_lower_bound(v.segment(o, size), dv.segment(o, size)));
-  }
-  return alpha;
+  return smallest_step(v, dv, &Cone::max_step_lower_bound);
 }
 
 }  // namespace qshape::solver::detail

@@ -33,6 +33,10 @@ class ConeSet {
   double max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv) const;
 
  private:
+  using StepOfCone = double (Cone::*)(ConstVectorRef, ConstVectorRef) const;
+  // min over the cones of one of their step functions.
+  double smallest_step(ConstVectorRef v, ConstVectorRef dv, StepOfCone step) const;
+
   std::vector<ConeSpec> specs_;
   std::vector<std::unique_ptr<Cone>> cones_;
   std::vector<Index> offsets_;
