@@ -25,7 +25,10 @@
 // time_per_iteration_s (solve CPU / iterations), solved (1/0), nk, wall_s; the label is the status
 // (and the KKT backend). Optimal designs add build_s, solve_s, verify_s, lmi_rel (largest
 // eigenvalue of the certificate LMI / gamma), hinf_sensitivity (||1 - z^-m Q||_inf), q_dc_db,
-// q_nyquist_db; closed forms add the last three. A method is skipped above its cap
+// q_nyquist_db; in-process solves add the engine's wall-clock phases of the last solve
+// (SolveResult::timings: phase_setup_s, phase_residuals_s, phase_factor_s, phase_kkt_solve_s,
+// phase_step_length_s, phase_scaling_s, phase_finish_s, phase_other_s); closed forms add the
+// last three. A method is skipped above its cap
 // (--max_nk_<method>) and CSDP/SDPA are skipped when /usr/bin/csdp or /usr/bin/sdpa is absent.
 //
 // Example (quick): qfilter_nk_bench --nk=4,8,16 --work_dir=/tmp/qnk
@@ -199,6 +202,15 @@ void bench_optimal(benchmark::State& state, OptimalMethod method, qf::QFilterSpe
   state.counters["solve_s"] = run.solve_s;
   state.counters["time_per_iteration_s"] = r.iterations > 0 ? run.solve_s / r.iterations : kNan;
   state.counters["solved"] = qs::is_solved(r.status) ? 1 : 0;
+  const qs::SolveTimings& t = r.timings;
+  state.counters["phase_setup_s"] = t.setup_s;
+  state.counters["phase_residuals_s"] = t.residuals_s;
+  state.counters["phase_factor_s"] = t.factor_s;
+  state.counters["phase_kkt_solve_s"] = t.kkt_solve_s;
+  state.counters["phase_step_length_s"] = t.step_length_s;
+  state.counters["phase_scaling_s"] = t.scaling_s;
+  state.counters["phase_finish_s"] = t.finish_s;
+  state.counters["phase_other_s"] = t.other_s;
   double gamma = kNan;
   if (qs::is_solved(r.status)) {
     // The SDPA dual's optimum is -gamma (qfilter_reduced_problem.hpp).

@@ -34,6 +34,12 @@ TITLES = {
 COUNTERS = ["gamma", "ipm_iterations", "time_per_iteration_s", "solved", "wall_s", "build_s",
             "solve_s", "verify_s", "lmi_rel", "hinf_sensitivity", "q_dc_db", "q_nyquist_db",
             "constraints_met", "exit_code", "write_s", "relative_gap"]
+# The engine's phases of the last in-process solve (SolveResult::timings), in table order.
+PHASES = [("setup", "phase_setup_s"), ("residuals", "phase_residuals_s"),
+          ("factor", "phase_factor_s"), ("KKT solves", "phase_kkt_solve_s"),
+          ("step lengths", "phase_step_length_s"), ("scaling", "phase_scaling_s"),
+          ("finish", "phase_finish_s"), ("other", "phase_other_s")]
+COUNTERS += [counter for _, counter in PHASES]
 UNIT_SECONDS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 
 
@@ -176,6 +182,23 @@ def markdown(rows, machine, load):
         out.append(f"Structured time per iteration: least-squares exponent {exponent:.2f} over "
                    f"n_k = {', '.join(str(p[0]) for p in sorted(pts))}; two-point exponent "
                    f"{two_point:.2f} between n_k = {lo[0]} and {hi[0]}.")
+        out.append("")
+
+    # Where the structured solve's time goes (wall clock of its last solve).
+    phased = sorted((r for r in rows if r["method"] == "structured" and r["nk"] is not None
+                     and r["bounds"] is None and r["solved"] == 1
+                     and r.get("phase_factor_s") is not None), key=lambda r: r["nk"])
+    if phased:
+        out.append("Structured solve by phase (wall clock of the last solve, "
+                   "`SolveResult::timings`; share of their sum):")
+        out.append("")
+        out.append("| n_k | total | " + " | ".join(name for name, _ in PHASES) + " |")
+        out.append("|---:|---:|" + "---:|" * len(PHASES))
+        for r in phased:
+            total = sum(r[c] or 0.0 for _, c in PHASES)
+            cells = [f"{100.0 * (r[c] or 0.0) / total:.0f} %" if total > 0 else "-"
+                     for _, c in PHASES]
+            out.append(f"| {r['nk']} | {fmt_time(total)} | " + " | ".join(cells) + " |")
         out.append("")
 
     # The issue-5 targets.

@@ -7,6 +7,14 @@
 
 namespace qshape::solver {
 
+std::string SolveTimings::report() const {
+  return fmt::format(
+      "setup {:.3g} ms, residuals {:.3g} ms, factor {:.3g} ms, KKT solves {:.3g} ms, step "
+      "lengths {:.3g} ms, scaling {:.3g} ms, finish {:.3g} ms, other {:.3g} ms",
+      1e3 * setup_s, 1e3 * residuals_s, 1e3 * factor_s, 1e3 * kkt_solve_s, 1e3 * step_length_s,
+      1e3 * scaling_s, 1e3 * finish_s, 1e3 * other_s);
+}
+
 std::string SolveResult::brief_report() const {
   // DIMACS errors are NaN for certificates: report "n/a" then.
   double worst = 0.0;
@@ -30,6 +38,7 @@ std::string SolveResult::full_report() const {
   out += fmt::format("\n  DIMACS errors: {:.2e} {:.2e} {:.2e} {:.2e} {:.2e} {:.2e}",
                      dimacs_errors[0], dimacs_errors[1], dimacs_errors[2], dimacs_errors[3],
                      dimacs_errors[4], dimacs_errors[5]);
+  out += "\n  time: " + timings.report();
   out += "\n  " + message;
   return out;
 }

@@ -278,6 +278,44 @@ TEST_CASE("diagonal_sum backend: KKT solves equal the dense K0 solve", "[solver]
   }
 }
 
+// The right sides the engine sends (a sparse rx such as -c, a dense one, then a multiple of it,
+// which reuses the product V R V) against LU solves of the dense K0: each route of the
+// right-hand side's congruence is checked on its own.
+TEST_CASE("diagonal_sum backend: engine-shaped right sides equal the dense K0 solve",
+          "[solver][diagonal_sum]") {
+  std::mt19937 rng(20261217);
+  for (const RandomCase& c :
+       std::vector<RandomCase>{{6, 1, {}, 0}, {9, 2, {3, 3}, 1}, {4, 1, {3, 3, 3, 3, 3, 3}, 2}}) {
+    const ConicProblem p = random_structured_problem(rng, c);
+    CAPTURE(c.leading, c.second_order_dims.size());
+    const ConeScaling scaling = random_scaling(p.cones, rng);
+    const Eigen::MatrixXd K = dense_k0(p, scaling);
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K);
+    const Index nx = p.num_variables(), ny = p.num_equalities(), nz = p.num_cone_rows();
+    detail::DiagonalSumBackend backend;
+    backend.analyze(p);
+    REQUIRE(backend.factor(scaling, no_regularization()) != FactorStatus::failed);
+    auto check_solve = [&](const Vector& rx, const char* what) {
+      const Vector ry = random_vector(rng, ny), rz = random_vector(rng, nz);
+      Vector r(nx + ny + nz);
+      r << rx, ry, rz;
+      KktSolve d;
+      backend.solve(rx, ry, rz, d.dx, d.dy, d.dz);
+      const Vector reference = lu.solve(r);
+      CAPTURE(what);
+      CHECK((d.stacked() - reference).norm() <= 1e-8 * reference.norm());
+    };
+    Vector sparse_rx = Vector::Zero(nx);
+    sparse_rx(nx - 1) = 1.5;  // the corner X(L, L), where the Q-filter problem's c sits
+    sparse_rx(2) = -0.5;
+    check_solve(sparse_rx, "sparse rx");
+    const Vector dense_rx = random_vector(rng, nx);
+    check_solve(dense_rx, "dense rx");
+    check_solve(0.37 * dense_rx, "a multiple of the last dense rx");
+    check_solve(random_vector(rng, nx), "another dense rx");
+  }
+}
+
 TEST_CASE("diagonal_sum backend: structure detection and automatic choice",
           "[solver][diagonal_sum]") {
   std::mt19937 rng(7);

@@ -14,8 +14,31 @@ using namespace qshape::solver::testing;
 
 namespace {
 
+// SolveResult::timings: non-overlapping parts of [start, end] of the call, so they are
+// non-negative, add up to at most solve_time_s, and with other_s to exactly it; an iteration
+// factors and solves at least once.
+void check_timings(const SolveResult& r) {
+  const SolveTimings& t = r.timings;
+  const double phases[] = {t.setup_s,       t.residuals_s, t.factor_s, t.kkt_solve_s,
+                           t.step_length_s, t.scaling_s,   t.finish_s};
+  double sum = 0.0;
+  for (double phase : phases) {
+    CHECK(phase >= 0.0);
+    sum += phase;
+  }
+  CHECK(t.other_s >= 0.0);
+  CHECK(sum <= r.solve_time_s + 1e-9);
+  CHECK(std::abs(sum + t.other_s - r.solve_time_s) <= 1e-9);
+  if (r.iterations >= 1) {
+    CHECK(t.factor_s > 0.0);
+    CHECK(t.kkt_solve_s > 0.0);
+  }
+  CHECK_THAT(r.full_report(), Catch::Contains("time: setup"));
+}
+
 void require_optimal(const ConicProblem& P, const SolveResult& r, double expected) {
   INFO(r.full_report());
+  check_timings(r);
   REQUIRE(r.status == SolverStatus::optimal);
   const Verification v = verify_solution(P, r);
   CHECK(v.primal_residual < 1e-7);
@@ -30,6 +53,7 @@ void require_optimal(const ConicProblem& P, const SolveResult& r, double expecte
 
 void require_primal_infeasible(const ConicProblem& P, const SolveResult& r) {
   INFO(r.full_report());
+  check_timings(r);
   REQUIRE(r.status == SolverStatus::primal_infeasible);
   const CertificateCheck c = check_primal_infeasibility(P, r);
   CHECK(c.normalisation == Approx(-1.0).epsilon(1e-9));
@@ -39,6 +63,7 @@ void require_primal_infeasible(const ConicProblem& P, const SolveResult& r) {
 
 void require_dual_infeasible(const ConicProblem& P, const SolveResult& r) {
   INFO(r.full_report());
+  check_timings(r);
   REQUIRE(r.status == SolverStatus::dual_infeasible);
   const CertificateCheck c = check_dual_infeasibility(P, r);
   CHECK(c.normalisation == Approx(-1.0).epsilon(1e-9));

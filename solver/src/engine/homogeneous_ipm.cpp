@@ -24,6 +24,7 @@
 #include "engine/equilibration.hpp"
 #include "engine/feasibility_polish.hpp"
 #include "engine/kkt_solver.hpp"
+#include "engine/phase_timer.hpp"
 #include "qshape/solver/dimacs.hpp"
 #include "qshape/solver/kkt_backend.hpp"
 
@@ -127,6 +128,7 @@ class HomogeneousIpm {
   // The feasibility polish of it_, when it was computed for the stopping test.
   std::optional<PolishedPoint> polished_;
   std::string backend_switch_;  // why the KKT solves moved to the dense backend, if they did
+  SolveTimings timings_;
 };
 
 // CVXOPT's starting point: with H = I,
@@ -178,6 +180,7 @@ bool HomogeneousIpm::factor() {
 }
 
 void HomogeneousIpm::solve_constant_column() {
+  const PhaseTimer timer(timings_.kkt_solve_s);
   const KktVector rhs{-scaled_.c, scaled_.b, scaled_.h};
   kkt_->solve(rhs, constant_);
 }
@@ -205,7 +208,10 @@ void HomogeneousIpm::solve_direction(double eta, const Vector& w_lambda_div, dou
   const ConicProblem& P = scaled_;
   const KktVector rhs{-eta * res_.rx, -eta * res_.ry, -eta * res_.rz - w_lambda_div};
   KktVector d2;
-  last_refinement_steps_ = kkt_->solve(rhs, d2);
+  {
+    const PhaseTimer timer(timings_.kkt_solve_s);
+    last_refinement_steps_ = kkt_->solve(rhs, d2);
+  }
 
   const double numerator =
       -eta * res_.rtau - dkappa_rhs / it_.tau - P.c.dot(d2.x) - P.b.dot(d2.y) - P.h.dot(d2.z);
@@ -270,7 +276,10 @@ void HomogeneousIpm::take_step(const Direction& d, double alpha) {
 // fails.
 bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double& sigma) {
   // 2. Factorisation of the KKT matrix at the NT scaling of (s, z) (updated after each step).
-  if (!factor()) return false;
+  {
+    const PhaseTimer timer(timings_.factor_s);
+    if (!factor()) return false;
+  }
   solve_constant_column();
 
   // 3. Predictor (affine scaling) direction: targets lambda o lambda -> 0, tau kappa -> 0.
@@ -282,7 +291,11 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
   Direction affine;
   solve_direction(1.0, -it_.s, -it_.tau * it_.kappa, affine);
   scale_direction(affine);
-  const double alpha_affine = std::min(1.0, max_step_scaled(affine));
+  double alpha_affine = 1.0;
+  {
+    const PhaseTimer timer(timings_.step_length_s);
+    alpha_affine = std::min(1.0, max_step_scaled(affine));
+  }
 
   // 4. Centring sigma = (1 - alpha_aff)^3 (Mehrotra's heuristic).
   sigma = std::pow(1.0 - alpha_affine, 3);
@@ -321,9 +334,7 @@ std::optional<SolverStatus> HomogeneousIpm::stop_request(int iteration,
     message = "interrupted by the callback";
     return SolverStatus::interrupted;
   }
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  if (elapsed > options_.time_limit_s) {
+  if (seconds_since(start_) > options_.time_limit_s) {
     message = "time limit reached";
     return SolverStatus::max_iterations;
   }
@@ -352,18 +363,25 @@ void HomogeneousIpm::record(int iteration, const Metrics& m, double mu) {
 SolveResult HomogeneousIpm::run() {
   if (options_.verbosity > 0) log_header();
   Metrics metrics;
-  if (!initial_point())
+  const bool started = initial_point();
+  const bool scaled = started && update_scaling();
+  timings_.setup_s = seconds_since(start_);
+  if (!started)
     return finish(SolverStatus::numerical_error, "initial factorisation failed", 0, metrics);
-  if (!update_scaling())
+  if (!scaled)
     return finish(SolverStatus::numerical_error, "initial point outside the cone", 0, metrics);
   int small_steps = 0;
   int last_progress = 0;  // iteration at which best_merit_ last fell by kProgressFactor
   double progress_reference = kInfinity;
   for (int iteration = 0;; ++iteration) {
     // 1. Residuals and stopping tests on the unscaled problem.
-    compute_residuals();
-    const double mu = complementarity();
-    metrics = evaluate_unscaled();
+    double mu = 0.0;
+    {
+      const PhaseTimer timer(timings_.residuals_s);
+      compute_residuals();
+      mu = complementarity();
+      metrics = evaluate_unscaled();
+    }
     record(iteration, metrics, mu);
     const double merit =
         std::max({metrics.primal_residual, metrics.dual_residual, metrics.gap_rel});
@@ -408,7 +426,11 @@ SolveResult HomogeneousIpm::run() {
       return finish(SolverStatus::numerical_error, "KKT factorisation failed", iteration, metrics);
 
     // 6. Step: a fraction of the way to the boundary, at most a full step.
-    const double alpha = std::min(1.0, options_.max_step_fraction * max_step(combined));
+    double alpha = 0.0;
+    {
+      const PhaseTimer timer(timings_.step_length_s);
+      alpha = std::min(1.0, options_.max_step_fraction * max_step(combined));
+    }
     IterationRecord& r = history_.back();
     r.sigma = sigma;
     r.step = alpha;
@@ -424,15 +446,18 @@ SolveResult HomogeneousIpm::run() {
     const Iterate previous = it_;
     polished_.reset();
     double taken = alpha;
-    for (int attempt = 0;; ++attempt) {
-      take_step(combined, taken);
-      if (update_scaling()) break;
-      it_ = previous;
-      if (attempt >= kMaxBacktracks)
-        return finish(SolverStatus::numerical_error, "iterate left the cone", iteration + 1,
-                      metrics);
-      taken *= 0.5;
+    bool inside = false;
+    {
+      const PhaseTimer timer(timings_.scaling_s);
+      for (int attempt = 0; attempt <= kMaxBacktracks; ++attempt, taken *= 0.5) {
+        take_step(combined, taken);
+        inside = update_scaling();
+        if (inside) break;
+        it_ = previous;
+      }
     }
+    if (!inside)
+      return finish(SolverStatus::numerical_error, "iterate left the cone", iteration + 1, metrics);
     r.step = taken;
     if (options_.verbosity > 0) log_iteration(r);
 
@@ -472,6 +497,7 @@ PolishContext HomogeneousIpm::polish_context() const {
 // finish()). Otherwise the iterations go on: "optimal" needs h - G x in K, not only small
 // residuals.
 bool HomogeneousIpm::confirm_optimal(const Metrics& metrics) {
+  const PhaseTimer timer(timings_.finish_s);
   if (check_x_in_cone(polish_context(), it_).violation <= options_.tolerances.feasibility)
     return true;
   polished_ = polish_feasibility(scaled_, cones_, *kkt_, scaling_, lambda_, it_);
@@ -507,6 +533,7 @@ SolverStatus HomogeneousIpm::polish(SolverStatus status, Metrics& metrics, std::
 // coordinates.
 SolveResult HomogeneousIpm::finish(SolverStatus status, const std::string& message, int iterations,
                                    Metrics metrics) {
+  const auto finish_start = std::chrono::steady_clock::now();
   SolveResult result;
   result.message = message;
   if (!backend_switch_.empty()) result.message += "; " + backend_switch_;
@@ -577,8 +604,12 @@ SolveResult HomogeneousIpm::finish(SolverStatus status, const std::string& messa
         -problem_.b.dot(result.y) - problem_.h.dot(result.z) + problem_.objective_offset;
     result.dimacs_errors = dimacs_errors(problem_, result.x, result.y, result.z, result.s);
   }
-  result.solve_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  timings_.finish_s += seconds_since(finish_start);
+  result.solve_time_s = seconds_since(start_);
+  result.timings = timings_;
+  SolveTimings& t = result.timings;
+  t.other_s = std::max(0.0, result.solve_time_s - t.setup_s - t.residuals_s - t.factor_s -
+                                t.kkt_solve_s - t.step_length_s - t.scaling_s - t.finish_s);
   if (options_.verbosity > 0) log() << result.full_report() << '\n';
   return result;
 }

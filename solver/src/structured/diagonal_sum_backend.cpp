@@ -1,5 +1,7 @@
 #include "structured/diagonal_sum_backend.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include "cones/symmetric_congruence.hpp"
@@ -15,6 +17,17 @@ std::unique_ptr<KktBackend> make_diagonal_sum_backend(const Options& options) {
 }  // namespace qshape::solver
 
 namespace qshape::solver::detail {
+namespace {
+
+// Right sides with at most this many entries are applied entry by entry (rank-one terms, 4 n^2
+// flops each) instead of through the 4 n^3 flops of a congruence; the margin below n covers the
+// lower speed of rank-one updates.
+bool has_few_entries(const Vector& v, Index order) {
+  return (v.array() != 0.0).count() <= std::max<Index>(2, order / 4);
+}
+
+}  // namespace
+
 void DiagonalSumBackend::analyze(const ConicProblem& scaled_problem) {
   DiagonalSumAnalysis analysis = analyze_diagonal_sum_rows(scaled_problem);
   if (!analysis.rows)
@@ -38,6 +51,7 @@ FactorStatus DiagonalSumBackend::factor(const ConeScaling& scaling, const Regula
   } else {
     v_.noalias() = w.R * w.R.transpose();
   }
+  remembered_rx_.resize(0);
   // The reduced matrices are positive definite without regularisation (A has full row rank and
   // H > 0), so the first attempt solves K0 exactly and the engine's refinement has nothing left
   // to correct; the requested regularisation, then its dynamic growth, are the fallbacks.
@@ -181,6 +195,48 @@ Eigen::VectorXd DiagonalSumBackend::cone_rows_adjoint_solve(const Eigen::VectorX
   return low_rank_r_.transpose() * inner_factor_.solve(t.head(rank));
 }
 
+Eigen::MatrixXd DiagonalSumBackend::rx_congruence(const Vector& rx_scaled,
+                                                  const Eigen::MatrixXd& rx_matrix) {
+  const Index n = v_.rows();
+  // Each entry pair (i, j) of R adds R_ij (v_i v_j' + v_j v_i') (v_i = V e_i).
+  if (has_few_entries(rx_scaled, n)) {
+    Eigen::MatrixXd result = Eigen::MatrixXd::Zero(n, n);
+    for (Index j = 0; j < n; ++j)
+      for (Index i = j; i < n; ++i) {
+        const double r = rx_matrix(i, j);
+        if (r == 0.0) continue;
+        if (i == j) {
+          result.noalias() += r * v_.col(i) * v_.col(i).transpose();
+        } else {
+          result.noalias() += r * v_.col(i) * v_.col(j).transpose();
+          result.noalias() += r * v_.col(j) * v_.col(i).transpose();
+        }
+      }
+    return result;
+  }
+  // rx~ = alpha * remembered rx~ to rounding: V R V is alpha times the remembered product.
+  if (remembered_rx_.size() == rx_scaled.size()) {
+    Index k = 0;
+    const double largest = remembered_rx_.cwiseAbs().maxCoeff(&k);
+    if (largest > 0.0) {
+      const double alpha = rx_scaled(k) / remembered_rx_(k);
+      const double mismatch = (rx_scaled - alpha * remembered_rx_).lpNorm<Eigen::Infinity>();
+      if (mismatch <=
+          8.0 * std::numeric_limits<double>::epsilon() * rx_scaled.lpNorm<Eigen::Infinity>())
+        return alpha * remembered_congruence_;
+    }
+  }
+  // The product of the largest rx~ at this factorisation is kept: the predictor's, whose multiple
+  // the corrector brings; the refinement solves in between have residuals for right sides,
+  // orders of magnitude smaller, and must not displace it.
+  if (remembered_rx_.size() != 0 &&
+      rx_scaled.lpNorm<Eigen::Infinity>() <= remembered_rx_.lpNorm<Eigen::Infinity>())
+    return symmetric_congruence(v_, rx_matrix);
+  remembered_congruence_ = symmetric_congruence(v_, rx_matrix);
+  remembered_rx_ = rx_scaled;
+  return remembered_congruence_;
+}
+
 void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx,
                                Vector& dy, Vector& dz) {
   const DiagonalSumRows& rows = *rows_;
@@ -193,7 +249,7 @@ void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector&
 
   // Right side B~ (H_X rx~ - rz_X) - (ry, rz_E), through the basis coordinates.
   const Eigen::MatrixXd rx_matrix = smat(rx_scaled, n);
-  const Eigen::MatrixXd t = symmetric_congruence(v_, rx_matrix) - rz_x;
+  const Eigen::MatrixXd t = rx_congruence(rx_scaled, rx_matrix) - rz_x;
   const Vector coordinates = basis_coordinates(t);
   const Vector rhs_d = rows.equality * coordinates - ry;
 

@@ -23,6 +23,10 @@
 // Then S = M_DD + dd I - U' Z^{-1} U (U = A_E Kd') is factored by a dense Cholesky.
 // Then dz_X = B~'w - rx~,  dx = -(rz_X + H_X dz_X) ./ d.
 // The PSD rows are solved exactly (no regularisation); the engine refines against K0.
+// Each solve costs two congruences V U V (four GEMMs of order L + 1), except that H_X rx~ is
+// cheap for the engine's usual right-hand sides (rx_congruence): the constant column's
+// rx = -c has a few entries (a sum of rank-one terms), and the corrector's rx is the predictor's
+// times 1 - sigma (the same product, rescaled).
 #include <optional>
 #include <vector>
 
@@ -63,10 +67,18 @@ class DiagonalSumBackend final : public KktBackend {
   Eigen::VectorXd cone_block_solve(const Eigen::VectorXd& x) const;
   Eigen::VectorXd cone_rows_adjoint_solve(const Eigen::VectorXd& x) const;
   Eigen::VectorXd low_rank_coordinates(const Eigen::VectorXd& x) const;  // Q' Ld^{-1} x
+  // V R V for R = smat(rx~): by rank-one terms when R has few entries, as a multiple of the
+  // remembered product when rx~ is a multiple of its right side, else by GEMMs (remembered when
+  // rx~ is the largest yet at this factorisation).
+  Eigen::MatrixXd rx_congruence(const Vector& rx_scaled, const Eigen::MatrixXd& rx_matrix);
 
   std::optional<DiagonalSumRows> rows_;
   std::optional<DiagonalSumGram> gram_;
   Eigen::MatrixXd v_;  // NT scaling point of the PSD block
+  // The V R V of the largest rx~ formed by GEMMs at this factorisation, and that rx~ (empty:
+  // none yet).
+  Vector remembered_rx_;
+  Eigen::MatrixXd remembered_congruence_;
   ConeBlockMethod method_ = ConeBlockMethod::none;
   Eigen::LLT<Eigen::MatrixXd> z_factor_;  // cone block Z
   std::vector<Index> cone_block_offsets_;

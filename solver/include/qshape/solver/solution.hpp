@@ -28,6 +28,23 @@ struct IterationRecord {
   double kkt_residual = 0.0;    // its relative residual ||r - K0 d||_inf / (1 + ||r||_inf)
 };
 
+// Wall-clock seconds of the phases of one solve, in the manner of Clarabel's timers: where the
+// time of solve_time_s goes. The phases do not overlap; other_s is the rest (Jordan products,
+// the complementarity terms, scaled directions, the iteration log).
+struct SolveTimings {
+  double setup_s = 0.0;        // validation, equilibration, backend analysis, initial point
+  double residuals_s = 0.0;    // residuals, unscaled metrics and the stopping tests
+  double factor_s = 0.0;       // KKT factorisations (with a fallback's refactorisation)
+  double kkt_solve_s = 0.0;    // KKT solves with their iterative refinement
+  double step_length_s = 0.0;  // steps to the cone boundaries
+  double scaling_s = 0.0;      // the steps taken and the NT scalings at the new iterates
+  double finish_s = 0.0;       // feasibility polish, unscaling, DIMACS errors
+  double other_s = 0.0;        // solve_time_s minus the phases above
+
+  // One line: every phase in milliseconds.
+  std::string report() const;
+};
+
 struct SolveResult {
   SolverStatus status = SolverStatus::numerical_error;
   // optimal / almost_optimal / max_iterations / numerical_error / interrupted: the returned
@@ -46,6 +63,7 @@ struct SolveResult {
   double objective_dual = 0.0;    // -b'y - h'z + offset
   int iterations = 0;
   double solve_time_s = 0.0;  // wall clock of the whole call
+  SolveTimings timings;       // solve_time_s by phase
   // Mittelmann's six DIMACS errors for this form (see dimacs.hpp), of (x, y, z, s) above;
   // NaN for the infeasible statuses.
   std::array<double, 6> dimacs_errors{};
@@ -55,7 +73,7 @@ struct SolveResult {
 
   // One line: status, objectives, iterations, time, max DIMACS error, backend.
   std::string brief_report() const;
-  // Several lines: the brief report plus every DIMACS error and the message.
+  // Several lines: the brief report plus every DIMACS error, the time by phase and the message.
   std::string full_report() const;
 };
 
