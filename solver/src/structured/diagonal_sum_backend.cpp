@@ -56,14 +56,14 @@ FactorStatus DiagonalSumBackend::factor(const ConeScaling& scaling, const Regula
   // H > 0), so the first attempt solves K0 exactly and the engine's refinement has nothing left
   // to correct; the requested regularisation, then its dynamic growth, are the fallbacks.
   Regularization current = reg;
-  if (factor_with(scaling, 0.0)) {
+  if (factor_with(scaling, 0.0, reg.threshold)) {
     used_ = current;
     used_.dual = 0.0;
     used_.primal = 0.0;
     return FactorStatus::ok;
   }
   for (int attempt = 0;; ++attempt) {
-    if (factor_with(scaling, current.dual)) {
+    if (factor_with(scaling, current.dual, current.threshold)) {
       used_ = current;
       return attempt == 0 ? FactorStatus::ok : FactorStatus::regularized;
     }
@@ -86,7 +86,8 @@ DiagonalSumBackend::ConeBlockMethod DiagonalSumBackend::choose_cone_block_method
   return direct <= low_rank ? ConeBlockMethod::direct : ConeBlockMethod::low_rank;
 }
 
-bool DiagonalSumBackend::factor_with(const ConeScaling& scaling, double dd) {
+bool DiagonalSumBackend::factor_with(const ConeScaling& scaling, double dd,
+                                     double pivot_threshold) {
   const DiagonalSumRows& rows = *rows_;
   const Index L = rows.leading;
   const Index border = L + 1;  // [E_cc, F_0 .. F_{L-1}]
@@ -119,7 +120,9 @@ bool DiagonalSumBackend::factor_with(const ConeScaling& scaling, double dd) {
     }
   }
   schur_factor_.compute(s);
-  return schur_factor_.info() == Eigen::Success;
+  if (schur_factor_.info() != Eigen::Success) return false;
+  return s.rows() == 0 ||
+         schur_factor_.matrixLLT().diagonal().array().square().minCoeff() >= pivot_threshold;
 }
 
 // Z = blockdiag(H_k + dd I) + A_E Gamma_bb A_E', factored as it stands.

@@ -60,7 +60,9 @@ class DiagonalSumBackend final : public KktBackend {
   ConeBlockMethod cone_block_method() const { return method_; }
 
  private:
-  bool factor_with(const ConeScaling& scaling, double dual_regularization);
+  // False when a Cholesky factorisation fails or the Schur complement's smallest pivot L_ii^2
+  // is below pivot_threshold (Regularization::threshold: solves with it lose all accuracy).
+  bool factor_with(const ConeScaling& scaling, double dual_regularization, double pivot_threshold);
   bool factor_direct(const ConeScaling& scaling, double dd);
   bool factor_low_rank(const ConeScaling& scaling, double dd);
   // Z^{-1} x and A_E' Z^{-1} x for cone-row vectors x, by the last factorisation.
