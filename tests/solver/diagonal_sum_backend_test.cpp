@@ -279,8 +279,8 @@ TEST_CASE("diagonal_sum backend: KKT solves equal the dense K0 solve", "[solver]
 }
 
 // The right sides the engine sends (a sparse rx such as -c, a dense one, then a multiple of it,
-// which reuses the product V R V) against LU solves of the dense K0: each route of the
-// right-hand side's congruence is checked on its own.
+// which reuses the product V R V) and the predictor's solve without dx, against LU solves of the
+// dense K0: each route is checked on its own.
 TEST_CASE("diagonal_sum backend: engine-shaped right sides equal the dense K0 solve",
           "[solver][diagonal_sum]") {
   std::mt19937 rng(20261217);
@@ -313,6 +313,32 @@ TEST_CASE("diagonal_sum backend: engine-shaped right sides equal the dense K0 so
     check_solve(dense_rx, "dense rx");
     check_solve(0.37 * dense_rx, "a multiple of the last dense rx");
     check_solve(random_vector(rng, nx), "another dense rx");
+
+    // solve_without_x: (dy, dz) and, for the dx it does not form, c'dx, A dx and the rows of
+    // G dx after the PSD block.
+    const Vector rx = random_vector(rng, nx), ry = random_vector(rng, ny);
+    const Vector rz = random_vector(rng, nz);
+    Vector r(nx + ny + nz);
+    r << rx, ry, rz;
+    const Vector reference = lu.solve(r);
+    const Vector dx_reference = reference.head(nx);
+    Vector objective = Vector::Zero(nx);
+    objective(nx - 1) = 1.0;
+    objective(1) = -2.0;
+    PrimalProducts products;
+    Vector dy, dz;
+    REQUIRE(backend.solve_without_x(rx, ry, rz, objective, products, dy, dz));
+    const double scale = reference.norm();
+    CHECK((dy - reference.segment(nx, ny)).norm() <= 1e-8 * scale);
+    CHECK((dz - reference.tail(nz)).norm() <= 1e-8 * scale);
+    CHECK(std::abs(products.c_dx - objective.dot(dx_reference)) <= 1e-8 * scale);
+    CHECK((products.a_dx - p.A * dx_reference).norm() <= 1e-8 * scale);
+    const Index rest = nz - backend.rows_satisfied_by_construction();
+    const Vector g_dx = p.G * dx_reference;
+    REQUIRE(products.g_dx_rest.size() == rest);
+    CHECK((products.g_dx_rest - g_dx.tail(rest)).norm() <= 1e-8 * scale);
+    // An objective on every entry: not offered (forming dx is no dearer).
+    CHECK_FALSE(backend.solve_without_x(rx, ry, rz, Vector::Ones(nx), products, dy, dz));
   }
 }
 

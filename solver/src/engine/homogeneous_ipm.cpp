@@ -50,6 +50,10 @@ struct Direction {
   Vector ds_scaled, dz_scaled;
 };
 
+// What solve_direction computes: everything, or all but dx and ds (the predictor: its dx enters
+// only through c'dx in dtau, and its step and second-order term use W dz and -lambda - W dz).
+enum class DirectionParts { all, without_x };
+
 // Residuals of the embedding at the current iterate (equilibrated data).
 struct Residuals {
   Vector rx, ry, rz;
@@ -86,7 +90,8 @@ class HomogeneousIpm {
   bool factor();
   void solve_constant_column();
   Vector complementarity_term(const Vector& ds_rhs) const;
-  void solve_direction(double eta, const Vector& w_lambda_div, double dkappa_rhs, Direction& d);
+  void solve_direction(double eta, const Vector& w_lambda_div, double dkappa_rhs,
+                       DirectionParts parts, Direction& d);
   void scale_direction(Direction& d) const;
   double max_step(const Direction& d) const;
   double max_step_scaled(const Direction& d) const;
@@ -204,24 +209,35 @@ Vector HomogeneousIpm::complementarity_term(const Vector& ds_rhs) const {
 //   dtau = (-eta rtau - dkappa_rhs/tau - c'x2 - b'y2 - h'z2) / (c'x1 + b'y1 + h'z1 - kappa/tau),
 // whose denominator is -(||W z1||^2 + kappa/tau) < 0.
 void HomogeneousIpm::solve_direction(double eta, const Vector& w_lambda_div, double dkappa_rhs,
-                                     Direction& d) {
+                                     DirectionParts parts, Direction& d) {
   const ConicProblem& P = scaled_;
   const KktVector rhs{-eta * res_.rx, -eta * res_.ry, -eta * res_.rz - w_lambda_div};
   KktVector d2;
+  double c_dx2 = 0.0;
   {
     const PhaseTimer timer(timings_.kkt_solve_s);
-    last_refinement_steps_ = kkt_->solve(rhs, d2);
+    if (parts == DirectionParts::without_x) {
+      kkt_->solve_without_x(rhs, P.c, d2, c_dx2);
+    } else {
+      last_refinement_steps_ = kkt_->solve(rhs, d2);
+      c_dx2 = P.c.dot(d2.x);
+    }
   }
 
   const double numerator =
-      -eta * res_.rtau - dkappa_rhs / it_.tau - P.c.dot(d2.x) - P.b.dot(d2.y) - P.h.dot(d2.z);
+      -eta * res_.rtau - dkappa_rhs / it_.tau - c_dx2 - P.b.dot(d2.y) - P.h.dot(d2.z);
   const double denominator =
       P.c.dot(constant_.x) + P.b.dot(constant_.y) + P.h.dot(constant_.z) - it_.kappa / it_.tau;
   d.dtau = numerator / denominator;
-  d.dx = d2.x + d.dtau * constant_.x;
   d.dy = d2.y + d.dtau * constant_.y;
   d.dz = d2.z + d.dtau * constant_.z;
   d.dkappa = (dkappa_rhs - it_.kappa * d.dtau) / it_.tau;
+  if (parts == DirectionParts::without_x) {
+    d.dx.resize(0);
+    d.ds.resize(0);
+    return;
+  }
+  d.dx = d2.x + d.dtau * constant_.x;
   // ds from the linearised feasibility row G dx + ds - h dtau = -eta rz rather than from
   // W'(lambda \ ds_rhs) - H dz (equal in exact arithmetic): the products with H lose
   // eps ||H|| ||dz|| near the solution, which would stall the primal residual.
@@ -289,7 +305,7 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
   Vector lambda_sq(m);
   cones_.jordan_product(lambda_, lambda_, lambda_sq);
   Direction affine;
-  solve_direction(1.0, -it_.s, -it_.tau * it_.kappa, affine);
+  solve_direction(1.0, -it_.s, -it_.tau * it_.kappa, DirectionParts::without_x, affine);
   scale_direction(affine);
   double alpha_affine = 1.0;
   {
@@ -306,7 +322,8 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
   cones_.unit_element(e);
   const Vector ds_rhs = -lambda_sq - correction + sigma * mu * e;
   const double dkappa_rhs = -it_.tau * it_.kappa - affine.dtau * affine.dkappa + sigma * mu;
-  solve_direction(1.0 - sigma, complementarity_term(ds_rhs), dkappa_rhs, combined);
+  solve_direction(1.0 - sigma, complementarity_term(ds_rhs), dkappa_rhs, DirectionParts::all,
+                  combined);
   return true;
 }
 

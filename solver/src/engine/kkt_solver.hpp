@@ -17,6 +17,10 @@ class KktSolver {
   FactorStatus factor(const ConeScaling& scaling);
   // Solves K0 d = r; returns the number of refinement steps taken.
   int solve(const KktVector& r, KktVector& d);
+  // d.y, d.z of K0 d = r and c'd.x, refined as solve() is, without forming d.x where the
+  // backend offers KktBackend::solve_without_x (d.x is left empty then); else solve() and the
+  // dot product. Returns the refinement steps.
+  int solve_without_x(const KktVector& r, const Vector& c, KktVector& d, double& c_dx);
 
   double regularization() const { return backend_.used_regularization().primal; }
   double last_residual() const { return last_residual_; }  // relative, of the last solve
@@ -24,6 +28,12 @@ class KktSolver {
  private:
   // e = r - K0 d; zero on the rows the backend satisfies by construction, where H is not applied.
   void residual(const KktVector& r, const KktVector& d, KktVector& e) const;
+  // The same for a solution given by (d.y, d.z) and the products of its dx.
+  void residual(const KktVector& r, const KktVector& d, const PrimalProducts& products,
+                KktVector& e) const;
+  // H dz on the cones not inside the backend's exact rows (zero there); their first row.
+  Index exact_cone_rows() const;
+  Vector h_dz_outside_exact_rows(const Vector& dz, Index exact_rows) const;
 
   const ConicProblem& problem_;
   KktBackend& backend_;

@@ -1,6 +1,7 @@
 #include "structured/diagonal_sum_backend.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -240,20 +241,22 @@ Eigen::MatrixXd DiagonalSumBackend::rx_congruence(const Vector& rx_scaled,
   return remembered_congruence_;
 }
 
-void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx,
-                               Vector& dy, Vector& dz) {
+DiagonalSumBackend::DualPart DiagonalSumBackend::solve_dual_part(const Vector& rx, const Vector& ry,
+                                                                 const Vector& rz, Vector& dy,
+                                                                 Vector& dz) {
   const DiagonalSumRows& rows = *rows_;
   const Index n = rows.order;
   const Index L = rows.leading;
   const Index svec_n = rows.column_scale.size();
   const Index cone_rows = rows.cone_rows.rows();
   const Vector rx_scaled = rx.cwiseQuotient(rows.column_scale);
-  const Eigen::MatrixXd rz_x = smat(rz.head(svec_n), n);
+  DualPart part;
+  part.rz_x = smat(rz.head(svec_n), n);
 
   // Right side B~ (H_X rx~ - rz_X) - (ry, rz_E), through the basis coordinates.
   const Eigen::MatrixXd rx_matrix = smat(rx_scaled, n);
-  const Eigen::MatrixXd t = rx_congruence(rx_scaled, rx_matrix) - rz_x;
-  const Vector coordinates = basis_coordinates(t);
+  part.rhs_coordinates = basis_coordinates(rx_congruence(rx_scaled, rx_matrix) - part.rz_x);
+  const Vector& coordinates = part.rhs_coordinates;
   const Vector rhs_d = rows.equality * coordinates - ry;
 
   // The cone rows through U = A_E Kd': U'Z^{-1} r = Kd (A_E' Z^{-1} r), U dy = A_E (Kd' dy).
@@ -265,20 +268,54 @@ void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector&
     rhs_s.noalias() -= kd_t_.transpose() * cone_rows_adjoint_solve(rhs_e);
   }
   dy = schur_factor_.solve(rhs_s);
-  Vector dual_coordinates = rows.equality.transpose() * dy;
+  part.dual_coordinates = rows.equality.transpose() * dy;
   if (cone_rows > 0) {
     const Vector kd_dy = kd_t_ * dy;
     w_e = cone_block_solve(rhs_e - rows.cone_rows * kd_dy);
-    dual_coordinates.tail(L + 1).noalias() += rows.cone_rows.transpose() * w_e;
+    part.dual_coordinates.tail(L + 1).noalias() += rows.cone_rows.transpose() * w_e;
   }
 
-  // dz_X = B~'w - rx~;  dx = -(rz_X + H_X dz_X) ./ d.
-  const Eigen::MatrixXd dz_x = basis_combination(dual_coordinates, L) - rx_matrix;
-  const Eigen::MatrixXd u = -(rz_x + symmetric_congruence(v_, dz_x));
-  dx = svec(u).cwiseQuotient(rows.column_scale);
+  // dz_X = B~'w - rx~.
+  part.dz_x = basis_combination(part.dual_coordinates, L) - rx_matrix;
   dz.resize(svec_n + cone_rows);
-  dz.head(svec_n) = svec(dz_x);
+  dz.head(svec_n) = svec(part.dz_x);
   if (cone_rows > 0) dz.tail(cone_rows) = w_e;
+  return part;
+}
+
+void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx,
+                               Vector& dy, Vector& dz) {
+  const DualPart part = solve_dual_part(rx, ry, rz, dy, dz);
+  // dx = -(rz_X + H_X dz_X) ./ d.
+  const Eigen::MatrixXd u = -(part.rz_x + symmetric_congruence(v_, part.dz_x));
+  dx = svec(u).cwiseQuotient(rows_->column_scale);
+}
+
+bool DiagonalSumBackend::solve_without_x(const Vector& rx, const Vector& ry, const Vector& rz,
+                                         const Vector& c, PrimalProducts& products, Vector& dy,
+                                         Vector& dz) {
+  const DiagonalSumRows& rows = *rows_;
+  const Vector& column_scale = rows.column_scale;
+  const Index n = rows.order;
+  const Index L = rows.leading;
+  if (c.size() != column_scale.size() || !has_few_entries(c, n)) return false;
+  const DualPart part = solve_dual_part(rx, ry, rz, dy, dz);
+  // U = -(rz_X + V dz_X V) = (V rx~ V - rz_X) - V B~'w V, and the coordinates of V B V for
+  // B = basis_combination(w~) are Gamma w~ (diagonal_sum_gram.hpp).
+  const Vector u_coordinates = part.rhs_coordinates - gram_->matrix() * part.dual_coordinates;
+  products.a_dx = rows.equality * u_coordinates;
+  products.g_dx_rest = rows.cone_rows * u_coordinates.tail(L + 1);
+  // c'dx entry by entry: the svec entry k of (i, j) is U_ii, or sqrt2 U_ij below the diagonal,
+  // with U_ij = -(rz_X)_ij - v_i' dz_X v_j (v_i = V e_i).
+  products.c_dx = 0.0;
+  Index k = 0;
+  for (Index j = 0; j < n; ++j)
+    for (Index i = j; i < n; ++i, ++k) {
+      if (c(k) == 0.0) continue;
+      const double u = -(part.rz_x(i, j) + v_.col(i).dot(part.dz_x * v_.col(j)));
+      products.c_dx += c(k) * (i == j ? u : M_SQRT2 * u) / column_scale(k);
+    }
+  return true;
 }
 
 }  // namespace qshape::solver::detail

@@ -51,6 +51,11 @@ class DiagonalSumBackend final : public KktBackend {
   Index rows_satisfied_by_construction() const override {
     return rows_ ? rows_->column_scale.size() : 0;
   }
+  // Without dx = -(rz_X + V dz_X V) ./ d, one congruence fewer: [A; G_E] dx = C coords(U) with
+  // coords(U) = coords(V rx~ V - rz_X) - Gamma w~ (w~ the coordinates of B~'w), and c'dx entry by
+  // entry (two products with V each), so c must have few entries.
+  bool solve_without_x(const Vector& rx, const Vector& ry, const Vector& rz, const Vector& c,
+                       PrimalProducts& products, Vector& dy, Vector& dz) override;
 
   // Which elimination of the cone block Z the last factor() used (see above).
   enum class ConeBlockMethod { none, direct, low_rank };
@@ -73,6 +78,14 @@ class DiagonalSumBackend final : public KktBackend {
   // remembered product when rx~ is a multiple of its right side, else by GEMMs (remembered when
   // rx~ is the largest yet at this factorisation).
   Eigen::MatrixXd rx_congruence(const Vector& rx_scaled, const Eigen::MatrixXd& rx_matrix);
+  // The part of both solves before dx: dy, dz, and what dx or its products are made of.
+  struct DualPart {
+    Eigen::MatrixXd rz_x, dz_x;  // rz_X, dz_X = B~'w - rx~ (as matrices)
+    Vector rhs_coordinates;      // coords(V rx~ V - rz_X)
+    Vector dual_coordinates;     // coords w~ of B~'w: B~'w = basis_combination(w~)
+  };
+  DualPart solve_dual_part(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dy,
+                           Vector& dz);
 
   std::optional<DiagonalSumRows> rows_;
   std::optional<DiagonalSumGram> gram_;

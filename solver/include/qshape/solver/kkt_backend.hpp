@@ -53,6 +53,15 @@ struct Regularization {
   }
 };
 
+// What a solve without dx (KktBackend::solve_without_x) returns in place of dx: its products
+// with the objective c, with A, and with the rows of G from rows_satisfied_by_construction() on,
+// which is all the engine's predictor and the refinement of its solve need.
+struct PrimalProducts {
+  double c_dx = 0.0;
+  Vector a_dx;       // A dx
+  Vector g_dx_rest;  // (G dx) on rows rows_satisfied_by_construction() .. m - 1
+};
+
 class KktBackend {
  public:
   virtual ~KktBackend();
@@ -73,6 +82,15 @@ class KktBackend {
   // only compare two roundings of H dz, which refinement cannot reduce, at the price of a
   // product with H. Default 0: every row is checked.
   virtual Index rows_satisfied_by_construction() const { return 0; }
+  // (dy, dz) of solve() and, in place of dx, its PrimalProducts with the c given here, for a
+  // backend that gets them cheaper than dx itself. Default false: not offered (the engine then
+  // calls solve()).
+  virtual bool solve_without_x(const Vector& rx, const Vector& ry, const Vector& rz,
+                               const Vector& c, PrimalProducts& products, Vector& dy, Vector& dz) {
+    static_cast<void>(rx), static_cast<void>(ry), static_cast<void>(rz), static_cast<void>(c);
+    static_cast<void>(products), static_cast<void>(dy), static_cast<void>(dz);
+    return false;
+  }
 };
 
 // Structural choice for BackendKind::automatic:
