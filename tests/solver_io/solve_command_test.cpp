@@ -76,9 +76,18 @@ TEST_CASE("qshape solve --json prints one object with the documented keys", "[cl
   REQUIRE(r.code == ExitCode::success);
   const nlohmann::json j = nlohmann::json::parse(r.out);
   for (const char* key : {"status", "objective_primal", "objective_dual", "iterations",
-                          "solve_time_s", "dimacs_errors", "backend"})
+                          "solve_time_s", "timings", "dimacs_errors", "backend"})
     CHECK(j.contains(key));
   CHECK(j["dimacs_errors"].size() == 6);
+  // The phases (SolveResult::timings) lie inside the solve's wall clock.
+  double phases = 0.0;
+  for (const char* key : {"setup_s", "residuals_s", "factor_s", "kkt_solve_s", "step_length_s",
+                          "scaling_s", "finish_s", "other_s"}) {
+    REQUIRE(j["timings"].contains(key));
+    CHECK(j["timings"][key].get<double>() >= 0.0);
+    phases += j["timings"][key].get<double>();
+  }
+  CHECK(phases == Approx(j["solve_time_s"].get<double>()).epsilon(1e-9).margin(1e-12));
   CHECK(j["status"] == "optimal");
   CHECK(j["objective_primal"].get<double>() == Approx(3.0).epsilon(1e-7));
   CHECK(j["objective_dual"].get<double>() == Approx(3.0).epsilon(1e-7));

@@ -58,6 +58,17 @@ nlohmann::json number_or_null(double value) {
 nlohmann::json to_json(const io::ProblemFile& file, const solver::SolveResult& result) {
   nlohmann::json dimacs = nlohmann::json::array();
   for (const double e : result.dimacs_errors) dimacs.push_back(number_or_null(e));
+  const solver::SolveTimings& t = result.timings;
+  const nlohmann::json timings = {
+      {"setup_s", t.setup_s},
+      {"residuals_s", t.residuals_s},
+      {"factor_s", t.factor_s},
+      {"kkt_solve_s", t.kkt_solve_s},
+      {"step_length_s", t.step_length_s},
+      {"scaling_s", t.scaling_s},
+      {"finish_s", t.finish_s},
+      {"other_s", t.other_s},
+  };
   return {
       {"file", file.problem.name},
       {"status", std::string(solver::to_string(result.status))},
@@ -67,6 +78,7 @@ nlohmann::json to_json(const io::ProblemFile& file, const solver::SolveResult& r
        number_or_null(io::objective_in_file_convention(file, result.objective_dual))},
       {"iterations", result.iterations},
       {"solve_time_s", result.solve_time_s},
+      {"timings", timings},
       {"dimacs_errors", dimacs},
       {"backend", result.backend},
       {"message", result.message},
