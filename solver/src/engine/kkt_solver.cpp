@@ -1,6 +1,7 @@
 #include "engine/kkt_solver.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "backends/kkt_assembly.hpp"
 
@@ -15,6 +16,56 @@ double norm_inf(const KktVector& v) {
   return r;
 }
 
+// A solution without its dx: (dy, dz) and the PrimalProducts of dx.
+struct ImplicitSolution {
+  KktVector d;  // d.x empty
+  PrimalProducts products;
+};
+
+KktVector operator+(const KktVector& a, const KktVector& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+
+ImplicitSolution operator+(const ImplicitSolution& a, const ImplicitSolution& b) {
+  ImplicitSolution sum;
+  sum.d.y = a.d.y + b.d.y;
+  sum.d.z = a.d.z + b.d.z;
+  sum.products.c_dx = a.products.c_dx + b.products.c_dx;
+  sum.products.a_dx = a.products.a_dx + b.products.a_dx;
+  sum.products.g_dx_rest = a.products.g_dx_rest + b.products.g_dx_rest;
+  return sum;
+}
+
+// Iterative refinement: d <- d + B^{-1}(r - K0 d) while the residual falls by at least
+// stop_ratio and is above target; a step that makes it worse is undone. solve_correction(e, c)
+// applies B^{-1} (false: it cannot), residual_of(d, e) forms r - K0 d. Returns the steps taken;
+// residual_norm is that of the returned d.
+template <class Solution, class SolveCorrection, class ResidualOf>
+int refine(const Options& options, double target, Solution& d, double& residual_norm,
+           SolveCorrection&& solve_correction, ResidualOf&& residual_of) {
+  KktVector e;
+  residual_of(d, e);
+  residual_norm = norm_inf(e);
+  int steps = 0;
+  while (steps < options.refinement_max_steps && residual_norm > target &&
+         std::isfinite(residual_norm)) {
+    Solution correction;
+    if (!solve_correction(e, correction)) break;
+    Solution candidate = d + correction;
+    KktVector e_new;
+    residual_of(candidate, e_new);
+    const double new_residual = norm_inf(e_new);
+    ++steps;
+    if (!(new_residual < residual_norm)) break;
+    const bool enough_progress = new_residual * options.refinement_stop_ratio <= residual_norm;
+    d = std::move(candidate);
+    e = std::move(e_new);
+    residual_norm = new_residual;
+    if (!enough_progress) break;
+  }
+  return steps;
+}
+
 }  // namespace
 
 KktSolver::KktSolver(const ConicProblem& scaled_problem, KktBackend& backend,
@@ -26,7 +77,7 @@ FactorStatus KktSolver::factor(const ConeScaling& scaling) {
   return backend_.factor(scaling, regularization_from(options_, scaling));
 }
 
-// The leading cones inside the backend's exact rows (a block only partly inside is checked).
+// A block only partly inside the exact rows is checked.
 Index KktSolver::exact_cone_rows() const {
   const Index exact = backend_.rows_satisfied_by_construction();
   Index skipped = 0;
@@ -68,78 +119,48 @@ void KktSolver::residual(const KktVector& r, const KktVector& d, const PrimalPro
       r.z.tail(rest) - (products.g_dx_rest - h_dz_outside_exact_rows(d.z, skipped).tail(rest));
 }
 
-// Refinement: d <- d + B^{-1}(r - K0 d) while the residual falls by at least stop_ratio and is
-// above rel_tol (1 + ||r||); a step that makes it worse is undone.
 int KktSolver::solve(const KktVector& r, KktVector& d) {
   backend_.solve(r.x, r.y, r.z, d.x, d.y, d.z);
   const double target = options_.refinement_rel_tol * (1.0 + norm_inf(r));
-  KktVector e, correction, candidate;
-  residual(r, d, e);
-  double residual_norm = norm_inf(e);
-  int steps = 0;
-  while (steps < options_.refinement_max_steps && residual_norm > target &&
-         std::isfinite(residual_norm)) {
-    backend_.solve(e.x, e.y, e.z, correction.x, correction.y, correction.z);
-    candidate.x = d.x + correction.x;
-    candidate.y = d.y + correction.y;
-    candidate.z = d.z + correction.z;
-    KktVector e_new;
-    residual(r, candidate, e_new);
-    const double new_residual = norm_inf(e_new);
-    ++steps;
-    if (!(new_residual < residual_norm)) break;
-    const bool enough_progress = new_residual * options_.refinement_stop_ratio <= residual_norm;
-    d = std::move(candidate);
-    e = std::move(e_new);
-    residual_norm = new_residual;
-    if (!enough_progress) break;
-  }
+  double residual_norm = 0.0;
+  const int steps = refine(
+      options_, target, d, residual_norm,
+      [&](const KktVector& e, KktVector& c) {
+        backend_.solve(e.x, e.y, e.z, c.x, c.y, c.z);
+        return true;
+      },
+      [&](const KktVector& candidate, KktVector& e) { residual(r, candidate, e); });
   last_residual_ = residual_norm / (1.0 + norm_inf(r));
   return steps;
 }
 
-// solve() with PrimalProducts in place of d.x: the residual from them, the corrections by
+// solve() with PrimalProducts in place of d.x: the residuals from them, the corrections by
 // further solves without x, whose products add up as the solutions do.
 int KktSolver::solve_without_x(const KktVector& r, const Vector& c, KktVector& d, double& c_dx) {
-  PrimalProducts products;
+  ImplicitSolution solution;
   const bool exact_rows_are_cones = exact_cone_rows() == backend_.rows_satisfied_by_construction();
-  if (!exact_rows_are_cones || !backend_.solve_without_x(r.x, r.y, r.z, c, products, d.y, d.z)) {
+  if (!exact_rows_are_cones ||
+      !backend_.solve_without_x(r.x, r.y, r.z, c, solution.products, solution.d.y, solution.d.z)) {
     const int steps = solve(r, d);
     c_dx = c.dot(d.x);
     return steps;
   }
-  d.x.resize(0);
   const double target = options_.refinement_rel_tol * (1.0 + norm_inf(r));
-  KktVector e, correction, candidate;
-  PrimalProducts correction_products, candidate_products;
-  residual(r, d, products, e);
-  double residual_norm = norm_inf(e);
-  int steps = 0;
-  while (steps < options_.refinement_max_steps && residual_norm > target &&
-         std::isfinite(residual_norm)) {
-    if (!backend_.solve_without_x(e.x, e.y, e.z, c, correction_products, correction.y,
-                                  correction.z))
-      break;
-    candidate.y = d.y + correction.y;
-    candidate.z = d.z + correction.z;
-    candidate_products.c_dx = products.c_dx + correction_products.c_dx;
-    candidate_products.a_dx = products.a_dx + correction_products.a_dx;
-    candidate_products.g_dx_rest = products.g_dx_rest + correction_products.g_dx_rest;
-    KktVector e_new;
-    residual(r, candidate, candidate_products, e_new);
-    const double new_residual = norm_inf(e_new);
-    ++steps;
-    if (!(new_residual < residual_norm)) break;
-    const bool enough_progress = new_residual * options_.refinement_stop_ratio <= residual_norm;
-    d.y = std::move(candidate.y);
-    d.z = std::move(candidate.z);
-    products = candidate_products;
-    e = std::move(e_new);
-    residual_norm = new_residual;
-    if (!enough_progress) break;
-  }
+  double residual_norm = 0.0;
+  const int steps = refine(
+      options_, target, solution, residual_norm,
+      [&](const KktVector& e, ImplicitSolution& correction) {
+        return backend_.solve_without_x(e.x, e.y, e.z, c, correction.products, correction.d.y,
+                                        correction.d.z);
+      },
+      [&](const ImplicitSolution& candidate, KktVector& e) {
+        residual(r, candidate.d, candidate.products, e);
+      });
   last_residual_ = residual_norm / (1.0 + norm_inf(r));
-  c_dx = products.c_dx;
+  d.x.resize(0);
+  d.y = std::move(solution.d.y);
+  d.z = std::move(solution.d.z);
+  c_dx = solution.products.c_dx;
   return steps;
 }
 

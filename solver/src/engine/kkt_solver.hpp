@@ -31,8 +31,10 @@ class KktSolver {
   // The same for a solution given by (d.y, d.z) and the products of its dx.
   void residual(const KktVector& r, const KktVector& d, const PrimalProducts& products,
                 KktVector& e) const;
-  // H dz on the cones not inside the backend's exact rows (zero there); their first row.
+  // The end of the leading cones that lie wholly inside the backend's exact rows
+  // (rows_satisfied_by_construction()); the residual skips them.
   Index exact_cone_rows() const;
+  // H dz on the cones from row exact_rows on, zero before.
   Vector h_dz_outside_exact_rows(const Vector& dz, Index exact_rows) const;
 
   const ConicProblem& problem_;
