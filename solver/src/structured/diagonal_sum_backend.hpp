@@ -23,10 +23,10 @@
 // Then S = M_DD + dd I - U' Z^{-1} U (U = A_E Kd') is factored by a dense Cholesky.
 // Then dz_X = B~'w - rx~,  dx = -(rz_X + H_X dz_X) ./ d.
 // The PSD rows are solved exactly (no regularisation); the engine refines against K0.
-// Each solve costs two congruences V U V (four GEMMs of order L + 1), except that H_X rx~ is
-// cheap for the engine's usual right-hand sides (rx_congruence): the constant column's
-// rx = -c has a few entries (a sum of rank-one terms), and the corrector's rx is the predictor's
-// times 1 - sigma (the same product, rescaled).
+// Each solve costs two congruences V U V (four GEMMs of order L + 1). The first, H_X rx~, is
+// cheap for the engine's usual right sides (rx_congruence): the constant column's rx = -c has a
+// few entries (a sum of rank-one terms), and the corrector's rx is the predictor's times
+// 1 - sigma (the same product, rescaled). solve_without_x, the predictor's, skips the second.
 #include <optional>
 #include <vector>
 
