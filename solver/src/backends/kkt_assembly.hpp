@@ -1,5 +1,9 @@
 #pragma once
 // Shared helpers of the built-in backends (internal).
+#include <limits>
+
+#include <Eigen/Cholesky>
+
 #include "qshape/solver/kkt_backend.hpp"
 
 namespace qshape::solver::detail {
@@ -14,6 +18,14 @@ Regularization regularization_from(const Options& options, const ConeScaling& sc
 // Sign each pivot of the quasi-definite K_reg must have: + for the n x-rows, - for the rest.
 inline bool pivot_ok(double pivot, bool positive, double threshold) {
   return positive ? pivot > threshold : pivot < -threshold;
+}
+
+// Smallest pivot d_i = L_ii^2 of a Cholesky factor (+inf for order 0); the backends that factor
+// positive definite blocks compare it with Regularization::threshold.
+inline double smallest_pivot(const Eigen::LLT<Eigen::MatrixXd, Eigen::Lower>& factor) {
+  const Eigen::MatrixXd& l = factor.matrixLLT();
+  if (l.rows() == 0) return std::numeric_limits<double>::infinity();
+  return l.diagonal().array().square().minCoeff();
 }
 
 }  // namespace qshape::solver::detail

@@ -1,8 +1,9 @@
 #include "schur_backend.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
+
+#include "backends/kkt_assembly.hpp"
 
 namespace qshape::solver {
 
@@ -14,16 +15,8 @@ std::unique_ptr<KktBackend> make_schur_backend(const Options& options) {
 }
 
 namespace schur {
-namespace {
 
-// Smallest pivot d_i = L_ii^2 of a Cholesky factor.
-double smallest_pivot(const Eigen::LLT<Eigen::MatrixXd, Eigen::Lower>& factor) {
-  const Eigen::MatrixXd& l = factor.matrixLLT();
-  if (l.rows() == 0) return std::numeric_limits<double>::infinity();
-  return l.diagonal().array().square().minCoeff();
-}
-
-}  // namespace
+using detail::smallest_pivot;
 
 SchurBackend::SchurBackend(const FormulaCostModel& model) : model_(model) {
   model_.validate();

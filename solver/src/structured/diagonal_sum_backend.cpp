@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "backends/kkt_assembly.hpp"
 #include "cones/symmetric_congruence.hpp"
 #include "qshape/solver/cone_scaling.hpp"
 
@@ -121,9 +122,7 @@ bool DiagonalSumBackend::factor_with(const ConeScaling& scaling, double dd,
     }
   }
   schur_factor_.compute(s);
-  if (schur_factor_.info() != Eigen::Success) return false;
-  return s.rows() == 0 ||
-         schur_factor_.matrixLLT().diagonal().array().square().minCoeff() >= pivot_threshold;
+  return schur_factor_.info() == Eigen::Success && smallest_pivot(schur_factor_) >= pivot_threshold;
 }
 
 // Z = blockdiag(H_k + dd I) + A_E Gamma_bb A_E', factored as it stands.
