@@ -58,6 +58,7 @@
 #include "qshape/filters/systems/elementary_filters.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
 #include "qshape/solver/solve.hpp"
+#include "support/allocator_context.hpp"
 #include "support/blas_context.hpp"
 #include "support/external_sdp_solver.hpp"
 #include "support/process_timer.hpp"
@@ -459,6 +460,7 @@ int main(int argc, char** argv) {
   for (auto& arg : rest) bench_args.push_back(arg.data());
   int count = static_cast<int>(bench_args.size());
   benchmark::Initialize(&count, bench_args.data());
+  qshape::bench::tune_allocator_and_add_context();
   qshape::bench::add_blas_context();
   if (benchmark::ReportUnrecognizedArguments(count, bench_args.data())) return 2;
   try {

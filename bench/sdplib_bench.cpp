@@ -27,6 +27,7 @@
 
 #include "qshape/solver/io/sdpa_format.hpp"
 #include "qshape/solver/solve.hpp"
+#include "support/allocator_context.hpp"
 #include "support/blas_context.hpp"
 #include "support/process_timer.hpp"
 
@@ -187,6 +188,7 @@ int main(int argc, char** argv) {
   }
   int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());
+  qshape::bench::tune_allocator_and_add_context();
   qshape::bench::add_blas_context();
   TableReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);

@@ -22,6 +22,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "support/allocator_context.hpp"
 #include "support/blas_context.hpp"
 #include "sweep/point_evaluator.hpp"
 #include "sweep/sweep_runner.hpp"
@@ -106,6 +107,7 @@ int main(int argc, char** argv) {
   for (std::string& s : rest) bench_args.push_back(s.data());
   int count = static_cast<int>(bench_args.size());
   benchmark::Initialize(&count, bench_args.data());
+  qshape::bench::tune_allocator_and_add_context();
   qshape::bench::add_blas_context();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

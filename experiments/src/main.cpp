@@ -6,9 +6,13 @@
 #include <CLI/CLI.hpp>
 
 #include "commands/commands.hpp"
+#include "qshape/solver/allocator.hpp"
 
 int main(int argc, char** argv) {
   using qshape::cli::ExitCode;
+  // Sweeps and case studies solve problem after problem: freed matrices are kept for reuse
+  // instead of being faulted in again (allocator.hpp). Unsupported allocators are left alone.
+  qshape::solver::tune_allocator_for_repeated_solves();
   CLI::App app{"qshape: optimal Q-filter and disturbance-observer design"};
   app.require_subcommand(1);
   qshape::cli::CommandContext context;
