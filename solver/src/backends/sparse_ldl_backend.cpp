@@ -24,6 +24,8 @@ using Triplet = Eigen::Triplet<double, int>;
 class SparseLdlBackend final : public KktBackend {
  public:
   std::string_view name() const override { return "sparse_ldl"; }
+  // The KKT matrix holds H = W'W only.
+  InverseFactor inverse_factor() const override { return InverseFactor::omitted; }
 
   void analyze(const ConicProblem& problem) override {
     n_ = problem.num_variables();

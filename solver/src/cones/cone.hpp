@@ -34,9 +34,10 @@ class Cone {
   virtual bool in_interior(ConstVectorRef v) const { return margin(v) > 0.0; }
 
   // NT scaling of the interior pair (s, z): fills `block` and lambda = W z. Returns false (and
-  // leaves block unspecified) when s or z is not strictly inside the cone numerically.
+  // leaves block unspecified) when s or z is not strictly inside the cone numerically. The PSD
+  // cone leaves R^{-1} empty for InverseFactor::omitted; the others form everything regardless.
   virtual bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
-                              VectorRef lambda) const = 0;
+                              VectorRef lambda, InverseFactor inverse) const = 0;
 
   virtual void jordan_product(ConstVectorRef u, ConstVectorRef v, VectorRef out) const = 0;
   // out = lambda \ v, i.e. the solution of lambda o out = v, for lambda in int K.

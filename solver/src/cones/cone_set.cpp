@@ -36,11 +36,11 @@ void ConeSet::shift_to_interior(VectorRef v) const {
 }
 
 bool ConeSet::update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling,
-                             VectorRef lambda) const {
+                             VectorRef lambda, InverseFactor inverse) const {
   for (std::size_t k = 0; k < cones_.size(); ++k) {
     const Index o = offsets_[k], size = specs_[k].size();
     if (!cones_[k]->update_scaling(s.segment(o, size), z.segment(o, size), scaling.block(k),
-                                   lambda.segment(o, size)))
+                                   lambda.segment(o, size), inverse))
       return false;
   }
   return true;

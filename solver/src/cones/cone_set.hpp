@@ -23,9 +23,10 @@ class ConeSet {
   double margin_if_outside(ConstVectorRef v) const;
   // Moves v into int K, as CVXOPT's starting point: v += (1 + a) e when a = -margin(v) >= 0.
   void shift_to_interior(VectorRef v) const;
-  // NT scaling of all cones; false when some (s, z) block is not interior.
-  bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling,
-                      VectorRef lambda) const;
+  // NT scaling of all cones; false when some (s, z) block is not interior. `inverse` says
+  // whether the PSD blocks form R^{-1} (cone_scaling.hpp).
+  bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling, VectorRef lambda,
+                      InverseFactor inverse = InverseFactor::formed) const;
   void jordan_product(ConstVectorRef u, ConstVectorRef v, VectorRef out) const;
   void jordan_division(ConstVectorRef lambda, ConstVectorRef v, VectorRef out) const;
   double max_step(ConstVectorRef v, ConstVectorRef dv) const;  // +inf if unbounded

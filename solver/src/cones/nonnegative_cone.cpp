@@ -19,7 +19,8 @@ class NonnegativeCone final : public Cone {
 
   // W = diag(sqrt(s ./ z)), lambda = W z = sqrt(s .* z).
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
-                      VectorRef lambda) const override {
+                      VectorRef lambda,
+                      InverseFactor /*inverse: always cheap here*/) const override {
     if (!(s.minCoeff() > 0.0) || !(z.minCoeff() > 0.0)) return false;
     NonnegativeScaling w;
     w.w = (s.array() / z.array()).sqrt().matrix();

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -123,8 +124,9 @@ class PsdCone final : public Cone {
   // l^2 and V come from the symmetric eigenproblem of P'P = Ls' Z Ls (as in SDPT3), about four
   // times cheaper than an SVD of P. Its eigenvalues carry absolute errors ~ n eps l_max^2, so
   // when l is too spread for them to be accurate to ~1e-8 relative, the SVD of P is used.
+  // R^{-1} is formed only when asked for (InverseFactor::formed).
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
-                      VectorRef lambda) const override {
+                      VectorRef lambda, InverseFactor inverse) const override {
     Eigen::LLT<Matrix> chol_s(smat(s, n_));
     Eigen::LLT<Matrix> chol_z(smat(z, n_));
     if (chol_s.info() != Eigen::Success || chol_z.info() != Eigen::Success) return false;
@@ -133,11 +135,8 @@ class PsdCone final : public Cone {
     Matrix product(n_, n_);
     product.noalias() = lz.transpose().triangularView<Eigen::Upper>() * ls;
     Vector l;
-    Matrix u, v;
-    if (singular_pairs_by_eigenproblem(product, l, v)) {
-      u.noalias() = product * v;  // P V = U diag(l); accurate while l is not too spread
-      u *= l.cwiseInverse().asDiagonal();
-    } else {
+    Matrix u, v;  // U from the SVD, or formed below for R^{-1}
+    if (!singular_pairs_by_eigenproblem(product, l, v)) {
       Eigen::BDCSVD<Matrix> svd(product, Eigen::ComputeFullU | Eigen::ComputeFullV);
       l = svd.singularValues();
       u = svd.matrixU();
@@ -148,10 +147,18 @@ class PsdCone final : public Cone {
     PsdScaling w;
     w.R.noalias() = ls.triangularView<Eigen::Lower>() * v;
     w.R *= l_inv_sqrt.asDiagonal();
-    // R^{-1} from U and Lz' (products only): inverting Ls instead would cost the accuracy of
-    // its condition number once S is nearly singular.
-    w.R_inv.noalias() = u.transpose() * lz.transpose().triangularView<Eigen::Upper>();
-    w.R_inv = l_inv_sqrt.asDiagonal() * w.R_inv;
+    if (inverse == InverseFactor::formed) {
+      if (u.size() == 0) {
+        u.noalias() = product * v;  // P V = U diag(l); accurate while l is not too spread
+        u *= l.cwiseInverse().asDiagonal();
+      }
+      // R^{-1} from U and Lz' (products only): inverting Ls instead would cost the accuracy of
+      // its condition number once S is nearly singular. (diag(l)^{-1} R'Z is the same matrix
+      // in exact arithmetic and a GEMM-half cheaper, but rounds differently enough to tip
+      // SDPLIB hinf5's end-of-solve polish.)
+      w.R_inv.noalias() = u.transpose() * lz.transpose().triangularView<Eigen::Upper>();
+      w.R_inv = l_inv_sqrt.asDiagonal() * w.R_inv;
+    }
     w.V = gram_of_columns(w.R);  // R R'; V_inv stays empty (inverse_gram_of_scaling)
     lambda = svec(Matrix(l.asDiagonal()));
     block = std::move(w);
@@ -266,17 +273,25 @@ class PsdCone final : public Cone {
   Index n_;
 };
 
+// R^{-1}, which an update for InverseFactor::omitted leaves empty: applying an inverse operator
+// then is a backend that misstated KktBackend::inverse_factor().
+const Matrix& inverse_factor(const PsdScaling& w) {
+  if (w.R_inv.size() == 0 && w.R.size() > 0)
+    throw std::logic_error("PSD scaling: R^{-1} was not formed (InverseFactor::omitted)");
+  return w.R_inv;
+}
+
 // The matrix B of the congruence X -> B X B' that each operator is (see cone_scaling.hpp).
 Matrix congruence_of(const PsdScaling& w, ScalingOperator op) {
   switch (op) {
     case ScalingOperator::W:
       return w.R.transpose();
     case ScalingOperator::W_inverse:
-      return w.R_inv.transpose();
+      return inverse_factor(w).transpose();
     case ScalingOperator::W_transpose:
       return w.R;
     case ScalingOperator::W_inverse_transpose:
-      return w.R_inv;
+      return inverse_factor(w);
     case ScalingOperator::H:
       return w.V.size() > 0 ? w.V : Matrix(w.R * w.R.transpose());
     case ScalingOperator::H_inverse:
@@ -288,7 +303,7 @@ Matrix congruence_of(const PsdScaling& w, ScalingOperator op) {
 }  // namespace
 
 Eigen::MatrixXd inverse_gram_of_scaling(const PsdScaling& w) {
-  return w.V_inv.size() > 0 ? w.V_inv : gram_of_columns(Matrix(w.R_inv.transpose()));
+  return w.V_inv.size() > 0 ? w.V_inv : gram_of_columns(Matrix(inverse_factor(w).transpose()));
 }
 
 std::unique_ptr<Cone> make_psd_cone(Index order) {

@@ -32,7 +32,8 @@ class SecondOrderCone final : public Cone {
   //   gamma = sqrt((1 + z_bar's_bar) / 2),  w_bar = (s_bar + J z_bar) / (2 gamma),
   //   eta = (s'Js / z'Jz)^{1/4};  then W z = W^{-1} s = lambda.
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
-                      VectorRef lambda) const override {
+                      VectorRef lambda,
+                      InverseFactor /*inverse: always cheap here*/) const override {
     if (!(margin(s) > 0.0) || !(margin(z) > 0.0)) return false;
     const double s_det = j_norm_squared(s);
     const double z_det = j_norm_squared(z);

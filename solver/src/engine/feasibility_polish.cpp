@@ -44,7 +44,7 @@ Metrics with_complementarity_gap(const Metrics& m, const UnscaledPoint& u, doubl
 PolishedPoint polish_feasibility(const ConicProblem& P, const ConeSet& cones, KktSolver& kkt,
                                  ConeScaling& scaling, Vector& lambda, const Iterate& point) {
   PolishedPoint out;
-  if (!cones.update_scaling(point.s, point.z, scaling, lambda)) return out;
+  if (!cones.update_scaling(point.s, point.z, scaling, lambda, kkt.inverse_factor())) return out;
   if (kkt.factor(scaling) == FactorStatus::failed) return out;
   const Index n = P.num_variables(), p = P.num_equalities(), m = P.num_cone_rows();
   const double tau = point.tau;

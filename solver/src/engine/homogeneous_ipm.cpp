@@ -177,7 +177,7 @@ Metrics HomogeneousIpm::evaluate_unscaled() const {
 }
 
 bool HomogeneousIpm::update_scaling() {
-  return cones_.update_scaling(it_.s, it_.z, scaling_, lambda_);
+  return cones_.update_scaling(it_.s, it_.z, scaling_, lambda_, kkt_->inverse_factor());
 }
 
 bool HomogeneousIpm::factor() {
@@ -334,12 +334,22 @@ bool HomogeneousIpm::switch_to_dense_backend(int iteration) {
   if (options_.backend != BackendKind::automatic || !backend_switch_.empty() ||
       backend_->name() == "dense" || order > kFallbackMaxOrder)
     return false;
+  std::unique_ptr<KktBackend> dense = make_dense_backend(options_);
+  dense->analyze(scaled_);
+  // The dense backend applies W^{-T}: the scaling of this iterate again, now with R^{-1} (into
+  // copies, so that a failure leaves the current backend its own scaling).
+  if (kkt_->inverse_factor() != dense->inverse_factor()) {
+    ConeScaling scaling = scaling_;
+    Vector lambda = lambda_;
+    if (!cones_.update_scaling(it_.s, it_.z, scaling, lambda, dense->inverse_factor()))
+      return false;
+    scaling_ = std::move(scaling);
+    lambda_ = std::move(lambda);
+  }
   backend_switch_ = fmt::format(
       "KKT solves switched from {} to dense at iteration {} (refined "
       "residual {:.1e})",
       backend_->name(), iteration, kkt_->last_residual());
-  std::unique_ptr<KktBackend> dense = make_dense_backend(options_);
-  dense->analyze(scaled_);
   kkt_.emplace(scaled_, *dense, options_);  // before the old backend goes: kkt_ refers to it
   backend_ = std::move(dense);
   return true;

@@ -23,6 +23,7 @@ class KktSolver {
   int solve_without_x(const KktVector& r, const Vector& c, KktVector& d, double& c_dx);
 
   double regularization() const { return backend_.used_regularization().primal; }
+  InverseFactor inverse_factor() const { return backend_.inverse_factor(); }
   double last_residual() const { return last_residual_; }  // relative, of the last solve
 
  private:

@@ -51,6 +51,8 @@ class DiagonalSumBackend final : public KktBackend {
   Index rows_satisfied_by_construction() const override {
     return rows_ ? rows_->column_scale.size() : 0;
   }
+  // V = R R' (the Gram block and every congruence) and the H of the other cones only.
+  InverseFactor inverse_factor() const override { return InverseFactor::omitted; }
   // Without dx = -(rz_X + V dz_X V) ./ d, one congruence fewer: [A; G_E] dx = C coords(U) with
   // coords(U) = coords(V rx~ V - rz_X) - Gamma w~ (w~ the coordinates of B~'w), and c'dx entry by
   // entry (two products with V each), so c must have few entries.

@@ -46,14 +46,21 @@ struct SecondOrderScaling {
 };
 
 struct PsdScaling {
-  Eigen::MatrixXd R;      // W svec(Z) = svec(R' Z R)
-  Eigen::MatrixXd R_inv;  // R^{-1}
+  Eigen::MatrixXd R;  // W svec(Z) = svec(R' Z R)
+  // R^{-1}; empty when the update was asked for InverseFactor::omitted (then W^{-1}, W^{-T} and
+  // H^{-1} cannot be applied).
+  Eigen::MatrixXd R_inv;
   // R R' (H = V (x)s V), cached by the engine's scaling update; empty means "form R R'".
   Eigen::MatrixXd V;
   // R^{-T} R^{-1} (H^{-1} = V_inv (x)s V_inv); empty means "form it": the engine leaves it empty,
   // since only H^{-1} needs it (the reduced Schur complement backend), not the iteration itself.
   Eigen::MatrixXd V_inv;
 };
+
+// Whether a scaling update forms R^{-1} of its PSD blocks. Only W^{-1}, W^{-T} and H^{-1} need
+// it; a KKT backend that applies W, W' and H alone (KktBackend::inverse_factor) saves its
+// 1.5 matrix products per block and iteration.
+enum class InverseFactor : std::uint8_t { formed, omitted };
 
 // Linear maps of the scaling, applied to a vector of cone rows.
 enum class ScalingOperator : std::uint8_t {

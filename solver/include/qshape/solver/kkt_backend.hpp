@@ -82,6 +82,9 @@ class KktBackend {
   // only compare two roundings of H dz, which refinement cannot reduce, at the price of a
   // product with H. Default 0: every row is checked.
   virtual Index rows_satisfied_by_construction() const { return 0; }
+  // Whether factor() and solve() apply W^{-1}, W^{-T} or H^{-1} of the PSD blocks, and so need
+  // R^{-1} from the engine's scaling update (cone_scaling.hpp). Default: formed.
+  virtual InverseFactor inverse_factor() const { return InverseFactor::formed; }
   // (dy, dz) of solve() and, in place of dx, its PrimalProducts with the c given here, for a
   // backend that gets them cheaper than dx itself. Default false: not offered (the engine then
   // calls solve()).
