@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 
+#include "dense/positive_definite.hpp"
 #include "dense/symmetric_eigen.hpp"
 #include "qshape/solver/dense_kernels.hpp"
 
@@ -96,4 +97,31 @@ TEST_CASE("BLAS products from concurrent threads equal the single-threaded ones"
     }
     for (int t = 0; t < kThreads; ++t) CHECK(mismatches[t] == 0);
   }
+}
+
+// dpotrf's yes/no against the sign of the smallest eigenvalue from Eigen's own eigensolver, for
+// matrices shifted to lambda_min = +-margin, and the inputs it must refuse.
+TEST_CASE("is_positive_definite agrees with the sign of lambda_min", "[dense]") {
+  for (const Eigen::Index n : {1, 7, 34, 130}) {
+    const Eigen::MatrixXd a = random_symmetric(n, 300U + static_cast<unsigned>(n), 2.0);
+    const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues()(0);
+    for (const double margin : {1e-6, 1e-2, 1.0}) {
+      CAPTURE(n, margin);
+      Eigen::MatrixXd inside = a;
+      inside.diagonal().array() += margin - smallest;
+      Eigen::MatrixXd outside = a;
+      outside.diagonal().array() -= margin + smallest;
+      CHECK(qd::is_positive_definite(inside));
+      CHECK_FALSE(qd::is_positive_definite(outside));
+    }
+  }
+  Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(5, 5);
+  CHECK(qd::is_positive_definite(identity));
+  CHECK(qd::is_positive_definite(Eigen::MatrixXd(0, 0)));
+  identity(3, 1) = std::numeric_limits<double>::quiet_NaN();  // lower triangle: read
+  CHECK_FALSE(qd::is_positive_definite(identity));
+  identity(3, 1) = 0.0;
+  identity(1, 3) = std::numeric_limits<double>::quiet_NaN();  // upper triangle: not read
+  CHECK(qd::is_positive_definite(identity));
+  CHECK_FALSE(qd::is_positive_definite(Eigen::MatrixXd::Identity(3, 4)));
 }

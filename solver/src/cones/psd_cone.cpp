@@ -10,6 +10,7 @@
 
 #include "cones/cone.hpp"
 #include "dense/lanczos.hpp"
+#include "dense/positive_definite.hpp"
 #include "dense/symmetric_eigen.hpp"
 
 namespace qshape::solver::detail {
@@ -114,7 +115,7 @@ class PsdCone final : public Cone {
 
   bool in_interior(ConstVectorRef v) const override {
     const Matrix m = smat(v, n_);
-    return m.allFinite() && Eigen::LLT<Matrix>(m).info() == Eigen::Success;
+    return m.allFinite() && is_positive_definite(m);
   }
 
   // NT scaling: S = Ls Ls', Z = Lz Lz', and the singular values l (right vectors V) of
@@ -127,6 +128,9 @@ class PsdCone final : public Cone {
   // R^{-1} is formed only when asked for (InverseFactor::formed).
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
                       VectorRef lambda, InverseFactor inverse) const override {
+    // Eigen's LLT, not dpotrf (dense/cholesky.hpp), for the factors that enter the iterates:
+    // the endgames of SDPLIB gpp100 and hinf5 and of the weighted-Nyquist Q filter turned out
+    // sensitive to the factors' rounding.
     Eigen::LLT<Matrix> chol_s(smat(s, n_));
     Eigen::LLT<Matrix> chol_z(smat(z, n_));
     if (chol_s.info() != Eigen::Success || chol_z.info() != Eigen::Success) return false;
@@ -234,7 +238,7 @@ class PsdCone final : public Cone {
       const auto beta = verified_step(estimate, [&](double alpha) {
         Matrix at = alpha * M;
         at.diagonal().array() += 1.0;
-        return Eigen::LLT<Matrix>(at).info() == Eigen::Success;
+        return is_positive_definite(at);
       });
       return beta ? *beta : step_to_boundary(M);
     }
@@ -249,9 +253,8 @@ class PsdCone final : public Cone {
           y = L.triangularView<Eigen::Lower>().solve(u);
         },
         n_, kStepLanczosTolerance, cap);
-    const auto beta = verified_step(estimate, [&](double alpha) {
-      return Eigen::LLT<Matrix>(V + alpha * dV).info() == Eigen::Success;
-    });
+    const auto beta =
+        verified_step(estimate, [&](double alpha) { return is_positive_definite(V + alpha * dV); });
     return beta ? *beta : step_with_factor(L, dV);
   }
 
