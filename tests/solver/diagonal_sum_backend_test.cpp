@@ -339,6 +339,25 @@ TEST_CASE("diagonal_sum backend: engine-shaped right sides equal the dense K0 so
     CHECK((products.g_dx_rest - g_dx.tail(rest)).norm() <= 1e-8 * scale);
     // An objective on every entry: not offered (forming dx is no dearer).
     CHECK_FALSE(backend.solve_without_x(rx, ry, rz, Vector::Ones(nx), products, dy, dz));
+
+    // x_from_exact_rows: the dx of the solve above from its rz and dz, and, as the engine
+    // forms its combined direction, the dx of d2 + t d1 from rz2 + t rz1 and dz2 + t dz1,
+    // both against the LU solve of K0 for the combined right side.
+    REQUIRE(backend.primal_recovery() == PrimalRecovery::from_exact_rows);
+    Vector dx;
+    REQUIRE(backend.x_from_exact_rows(rz, dz, dx));
+    CHECK((dx - dx_reference).norm() <= 1e-8 * scale);
+    const Vector rx1 = random_vector(rng, nx), ry1 = random_vector(rng, ny);
+    const Vector rz1 = random_vector(rng, nz);
+    Vector dy1, dz1;
+    REQUIRE(backend.solve_without_x(rx1, ry1, rz1, objective, products, dy1, dz1));
+    const double t = -0.83;
+    Vector r_combined(nx + ny + nz);
+    r_combined << rx + t * rx1, ry + t * ry1, rz + t * rz1;
+    const Vector combined_reference = lu.solve(r_combined);
+    REQUIRE(backend.x_from_exact_rows(rz + t * rz1, dz + t * dz1, dx));
+    CHECK((dx - combined_reference.head(nx)).norm() <= 1e-8 * combined_reference.norm());
+    CHECK_FALSE(backend.x_from_exact_rows(rz.head(nx - 1), dz, dx));  // too short
   }
 }
 

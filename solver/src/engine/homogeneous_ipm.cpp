@@ -32,6 +32,7 @@ namespace qshape::solver::detail {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 // Halvings of a step whose end point fails the cone test (rounding at the boundary).
 constexpr int kMaxBacktracks = 20;
 // A solve that has not reduced its best merit max(pres, dres, gap_rel) by this factor for this
@@ -122,7 +123,8 @@ class HomogeneousIpm {
   std::optional<KktSolver> kkt_;
   Iterate it_;
   Residuals res_;
-  KktVector constant_;  // K0^{-1} (-c, b, h) for the current factorisation
+  KktVector constant_;          // K0^{-1} (-c, b, h) for the current factorisation; x may be empty
+  double constant_c_dx_ = 0.0;  // c' constant_.x
   std::vector<IterationRecord> history_;
   int last_refinement_steps_ = 0;
   // The iterate with the smallest max(primal residual, dual residual, relative gap), returned
@@ -184,10 +186,17 @@ bool HomogeneousIpm::factor() {
   return kkt_->factor(scaling_) != FactorStatus::failed;
 }
 
+// Without its dx where the backend recovers dx from the exact rows (x_from_exact_rows): the
+// combined direction's dx is then formed once, from its own dz (solve_direction).
 void HomogeneousIpm::solve_constant_column() {
   const PhaseTimer timer(timings_.kkt_solve_s);
   const KktVector rhs{-scaled_.c, scaled_.b, scaled_.h};
-  kkt_->solve(rhs, constant_);
+  if (kkt_->primal_recovery() == PrimalRecovery::from_exact_rows) {
+    kkt_->solve_without_x(rhs, scaled_.c, constant_, constant_c_dx_);
+  } else {
+    kkt_->solve(rhs, constant_);
+    constant_c_dx_ = scaled_.c.dot(constant_.x);
+  }
 }
 
 // W'(lambda \ ds_rhs): the complementarity target as it enters the Newton equations.
@@ -214,10 +223,12 @@ void HomogeneousIpm::solve_direction(double eta, const Vector& w_lambda_div, dou
   const KktVector rhs{-eta * res_.rx, -eta * res_.ry, -eta * res_.rz - w_lambda_div};
   KktVector d2;
   double c_dx2 = 0.0;
+  const bool x_from_rows = kkt_->primal_recovery() == PrimalRecovery::from_exact_rows;
   {
     const PhaseTimer timer(timings_.kkt_solve_s);
-    if (parts == DirectionParts::without_x) {
-      kkt_->solve_without_x(rhs, P.c, d2, c_dx2);
+    if (parts == DirectionParts::without_x || x_from_rows) {
+      const int steps = kkt_->solve_without_x(rhs, P.c, d2, c_dx2);
+      if (parts == DirectionParts::all) last_refinement_steps_ = steps;
     } else {
       last_refinement_steps_ = kkt_->solve(rhs, d2);
       c_dx2 = P.c.dot(d2.x);
@@ -227,7 +238,7 @@ void HomogeneousIpm::solve_direction(double eta, const Vector& w_lambda_div, dou
   const double numerator =
       -eta * res_.rtau - dkappa_rhs / it_.tau - c_dx2 - P.b.dot(d2.y) - P.h.dot(d2.z);
   const double denominator =
-      P.c.dot(constant_.x) + P.b.dot(constant_.y) + P.h.dot(constant_.z) - it_.kappa / it_.tau;
+      constant_c_dx_ + P.b.dot(constant_.y) + P.h.dot(constant_.z) - it_.kappa / it_.tau;
   d.dtau = numerator / denominator;
   d.dy = d2.y + d.dtau * constant_.y;
   d.dz = d2.z + d.dtau * constant_.z;
@@ -237,7 +248,15 @@ void HomogeneousIpm::solve_direction(double eta, const Vector& w_lambda_div, dou
     d.ds.resize(0);
     return;
   }
-  d.dx = d2.x + d.dtau * constant_.x;
+  if (d2.x.size() > 0 && constant_.x.size() > 0) {
+    d.dx = d2.x + d.dtau * constant_.x;
+  } else {
+    // dx is linear in the exact rows' (rz, dz) (KktBackend::x_from_exact_rows), so that of
+    // d2 + dtau d1 comes from rz2 + dtau h and d.dz at the price of one solve's dx.
+    const PhaseTimer timer(timings_.kkt_solve_s);
+    if (!kkt_->x_from_exact_rows(rhs.z + d.dtau * P.h, d.dz, d.dx))
+      d.dx = Vector::Constant(P.num_variables(), kNan);  // "non-finite search direction"
+  }
   // ds from the linearised feasibility row G dx + ds - h dtau = -eta rz rather than from
   // W'(lambda \ ds_rhs) - H dz (equal in exact arithmetic): the products with H lose
   // eps ||H|| ||dz|| near the solution, which would stall the primal residual.

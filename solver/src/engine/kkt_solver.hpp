@@ -24,6 +24,11 @@ class KktSolver {
 
   double regularization() const { return backend_.used_regularization().primal; }
   InverseFactor inverse_factor() const { return backend_.inverse_factor(); }
+  PrimalRecovery primal_recovery() const { return backend_.primal_recovery(); }
+  // KktBackend::x_from_exact_rows.
+  bool x_from_exact_rows(const Vector& rz, const Vector& dz, Vector& dx) const {
+    return backend_.x_from_exact_rows(rz, dz, dx);
+  }
   double last_residual() const { return last_residual_; }  // relative, of the last solve
 
  private:

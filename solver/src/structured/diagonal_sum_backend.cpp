@@ -285,9 +285,22 @@ DiagonalSumBackend::DualPart DiagonalSumBackend::solve_dual_part(const Vector& r
 void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx,
                                Vector& dy, Vector& dz) {
   const DualPart part = solve_dual_part(rx, ry, rz, dy, dz);
-  // dx = -(rz_X + H_X dz_X) ./ d.
-  const Eigen::MatrixXd u = -(part.rz_x + symmetric_congruence(v_, part.dz_x));
-  dx = svec(u).cwiseQuotient(rows_->column_scale);
+  dx = x_of_psd_rows(part.rz_x, part.dz_x);
+}
+
+// dx = -(rz_X + H_X dz_X) ./ d, from the PSD rows G dx - H dz = rz with G = -diag(d) there.
+Vector DiagonalSumBackend::x_of_psd_rows(const Eigen::MatrixXd& rz_x,
+                                         const Eigen::MatrixXd& dz_x) const {
+  const Eigen::MatrixXd u = -(rz_x + symmetric_congruence(v_, dz_x));
+  return svec(u).cwiseQuotient(rows_->column_scale);
+}
+
+bool DiagonalSumBackend::x_from_exact_rows(const Vector& rz, const Vector& dz, Vector& dx) const {
+  const Index svec_n = rows_->column_scale.size();
+  if (rz.size() < svec_n || dz.size() < svec_n) return false;
+  const Index n = rows_->order;
+  dx = x_of_psd_rows(smat(rz.head(svec_n), n), smat(dz.head(svec_n), n));
+  return true;
 }
 
 bool DiagonalSumBackend::solve_without_x(const Vector& rx, const Vector& ry, const Vector& rz,

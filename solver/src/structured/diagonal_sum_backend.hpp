@@ -58,6 +58,9 @@ class DiagonalSumBackend final : public KktBackend {
   // entry (two products with V each), so c must have few entries.
   bool solve_without_x(const Vector& rx, const Vector& ry, const Vector& rz, const Vector& c,
                        PrimalProducts& products, Vector& dy, Vector& dz) override;
+  // dx = -(rz_X + V dz_X V) ./ d: the PSD rows hold all of x.
+  PrimalRecovery primal_recovery() const override { return PrimalRecovery::from_exact_rows; }
+  bool x_from_exact_rows(const Vector& rz, const Vector& dz, Vector& dx) const override;
 
   // Which elimination of the cone block Z the last factor() used (see above).
   enum class ConeBlockMethod { none, direct, low_rank };
@@ -67,6 +70,8 @@ class DiagonalSumBackend final : public KktBackend {
   ConeBlockMethod cone_block_method() const { return method_; }
 
  private:
+  // dx = -(rz_X + V dz_X V) ./ d (one congruence).
+  Vector x_of_psd_rows(const Eigen::MatrixXd& rz_x, const Eigen::MatrixXd& dz_x) const;
   // False when a Cholesky factorisation fails or the Schur complement's smallest pivot L_ii^2
   // is below pivot_threshold (Regularization::threshold: solves with it lose all accuracy).
   bool factor_with(const ConeScaling& scaling, double dual_regularization, double pivot_threshold);

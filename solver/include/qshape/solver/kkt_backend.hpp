@@ -20,6 +20,7 @@
 // solve() a few times. The problem passed to analyze() outlives the backend, which may keep a
 // reference to it. One backend object serves one solve in one thread.
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <string_view>
 
@@ -62,6 +63,8 @@ struct PrimalProducts {
   Vector g_dx_rest;  // (G dx) on rows rows_satisfied_by_construction() .. m - 1
 };
 
+enum class PrimalRecovery : std::uint8_t { by_solve, from_exact_rows };
+
 class KktBackend {
  public:
   virtual ~KktBackend();
@@ -82,6 +85,18 @@ class KktBackend {
   // only compare two roundings of H dz, which refinement cannot reduce, at the price of a
   // product with H. Default 0: every row is checked.
   virtual Index rows_satisfied_by_construction() const { return 0; }
+  // Where dx can come from: solve() (the default), or also x_from_exact_rows().
+  virtual PrimalRecovery primal_recovery() const { return PrimalRecovery::by_solve; }
+  // dx of a solve whose right side has z-rows rz and whose solution has dz, for a backend whose
+  // rows_satisfied_by_construction() determine dx alone (G restricted to them invertible):
+  // G_E dx = rz_E + H_E dz_E. That dx is linear in (rz, dz), and refinement corrections have
+  // rz_E = 0, so it holds for refined solutions and their linear combinations: the engine forms
+  // the dx of its combined direction by one call instead of one per solve. Only called when
+  // primal_recovery() is from_exact_rows; false on wrong sizes.
+  virtual bool x_from_exact_rows(const Vector& rz, const Vector& dz, Vector& dx) const {
+    static_cast<void>(rz), static_cast<void>(dz), static_cast<void>(dx);
+    return false;
+  }
   // Whether factor() and solve() apply W^{-1}, W^{-T} or H^{-1} of the PSD blocks, and so need
   // R^{-1} from the engine's scaling update (cone_scaling.hpp). Default: formed.
   virtual InverseFactor inverse_factor() const { return InverseFactor::formed; }
