@@ -68,8 +68,10 @@ double step_to_boundary(const Matrix& m) {
 // which it pays. Measured here on the engine's own step matrices, 4-10 steps are typical; with
 // the Cholesky test they cost 0.6 of dsyevr at order 34, a quarter at 130 and a fifth at 514
 // (where the test is most of it), and a non-diagonal point saves its two triangular solves.
+// Since the test is dpotrf (4.5x cheaper than Eigen's LLT at order 34), they pay from order 24
+// on: an n_k = 32 solve (order 34) 4.78-4.84 -> 4.65-4.69 ms side by side.
 constexpr double kStepLanczosTolerance = 1e-3;
-constexpr Index kStepLanczosMinOrder = 48;
+constexpr Index kStepLanczosMinOrder = 24;
 int step_lanczos_cap(Index n) {
   return static_cast<int>(std::max<Index>(12, n / 8));
 }

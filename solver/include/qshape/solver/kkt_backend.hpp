@@ -56,7 +56,8 @@ struct Regularization {
 
 // What a solve without dx (KktBackend::solve_without_x) returns in place of dx: its products
 // with the objective c, with A, and with the rows of G from rows_satisfied_by_construction() on,
-// which is all the engine's predictor and the refinement of its solve need.
+// which is all the engine's predictor and the refinement of its solve need (and, with
+// x_from_exact_rows, its constant column and corrector too).
 struct PrimalProducts {
   double c_dx = 0.0;
   Vector a_dx;       // A dx
