@@ -115,3 +115,40 @@ TEST_CASE("The PSD cone's verified step is inside the cone and at most 0.3 % sho
     }
   }
 }
+
+// The engine's steps from the point its scaling was computed at reuse that scaling's Cholesky
+// factors (ConeSet::max_step_lower_bound with a ConeScaling): the same numbers as factoring
+// again, bit for bit, for orders on both sides of the Lanczos threshold, and a factor kept for
+// another point is not used.
+TEST_CASE("Steps with the scaling's kept Cholesky factors equal those without", "[cones]") {
+  std::mt19937 rng(31);
+  for (const Eigen::Index n : {10, 30, 90}) {
+    CAPTURE(n);
+    const std::vector<qs::ConeSpec> cones{{qs::ConeKind::psd, n}, {qs::ConeKind::second_order, 4}};
+    const qd::ConeSet set(cones);
+    const qs::Index rows = set.num_rows(), svec_rows = qs::svec_size(n);
+    qs::Vector s(rows), z(rows), ds(rows), dz(rows);
+    s.head(svec_rows) = qs::svec(Eigen::MatrixXd(random_spectrum(n, 1e-3, 1.0, rng)));
+    z.head(svec_rows) = qs::svec(Eigen::MatrixXd(random_spectrum(n, 1e-3, 2.0, rng)));
+    ds.head(svec_rows) = qs::svec(Eigen::MatrixXd(random_spectrum(n, -1.0, 0.5, rng)));
+    dz.head(svec_rows) = qs::svec(Eigen::MatrixXd(random_spectrum(n, -0.7, 0.5, rng)));
+    s.tail(4) << 3.0, 0.5, -1.0, 0.2;
+    z.tail(4) << 2.0, -0.3, 0.4, 1.1;
+    ds.tail(4) << -1.0, 0.2, 0.3, -0.1;
+    dz.tail(4) << 0.5, -2.0, 0.1, 0.4;
+    qs::ConeScaling scaling(cones);
+    qs::Vector lambda(rows);
+    REQUIRE(set.update_scaling(s, z, scaling, lambda));
+    REQUIRE(scaling.psd(0).Ls.rows() == n);
+    const double step_s = set.max_step_lower_bound(s, ds);
+    const double step_z = set.max_step_lower_bound(z, dz);
+    CHECK(set.max_step_lower_bound(s, ds, scaling, qs::ScalingSide::s) == step_s);
+    CHECK(set.max_step_lower_bound(z, dz, scaling, qs::ScalingSide::z) == step_z);
+    CHECK(std::isfinite(step_s));
+    CHECK(std::isfinite(step_z));
+    // The s-side factor offered for z (a stale factor): rejected, the step is still z's own.
+    CHECK(set.max_step_lower_bound(z, dz, scaling, qs::ScalingSide::s) == step_z);
+    // And the independent check of the point the step reaches.
+    CHECK(qs::testing::independent_margin(cones, s + step_s * ds) > 0.0);
+  }
+}

@@ -51,6 +51,13 @@ class Cone {
   virtual double max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv) const {
     return max_step(v, dv);
   }
+  // The same for v the `side` of the point `block` was computed at, whose work (the PSD cone's
+  // Cholesky factor) it may reuse; the result is that of max_step_lower_bound(v, dv).
+  virtual double max_step_lower_bound_at(ConstVectorRef v, ConstVectorRef dv,
+                                         const ConeScaling::Block& block, ScalingSide side) const {
+    static_cast<void>(block), static_cast<void>(side);
+    return max_step_lower_bound(v, dv);
+  }
 };
 
 std::unique_ptr<Cone> make_nonnegative_cone(Index dim);

@@ -20,8 +20,14 @@ ConeScaling::Block identity_block(const ConeSpec& spec) {
       return w;
     }
     case ConeKind::psd: {
+      // Not computed at a point: no Cholesky factors (Ls, Lz) to keep.
       const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(spec.dim, spec.dim);
-      return PsdScaling{I, I, I, I};
+      PsdScaling w;
+      w.R = I;
+      w.R_inv = I;
+      w.V = I;
+      w.V_inv = I;
+      return w;
     }
   }
   return NonnegativeScaling{};

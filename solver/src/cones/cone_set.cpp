@@ -83,4 +83,15 @@ double ConeSet::max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv) const 
   return smallest_step(v, dv, &Cone::max_step_lower_bound);
 }
 
+double ConeSet::max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv,
+                                     const ConeScaling& scaling, ScalingSide side) const {
+  double alpha = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < cones_.size(); ++k) {
+    const Index o = offsets_[k], size = specs_[k].size();
+    alpha = std::min(alpha, cones_[k]->max_step_lower_bound_at(
+                                v.segment(o, size), dv.segment(o, size), scaling.block(k), side));
+  }
+  return alpha;
+}
+
 }  // namespace qshape::solver::detail

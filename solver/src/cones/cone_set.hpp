@@ -32,6 +32,10 @@ class ConeSet {
   double max_step(ConstVectorRef v, ConstVectorRef dv) const;  // +inf if unbounded
   // min over the cones of Cone::max_step_lower_bound: a verified step, at most ~1e-3 short.
   double max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv) const;
+  // The same for v the `side` of the point `scaling` was computed at (Cone::
+  // max_step_lower_bound_at): equal results, with the PSD cones' Cholesky factors reused.
+  double max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv, const ConeScaling& scaling,
+                              ScalingSide side) const;
 
  private:
   using StepOfCone = double (Cone::*)(ConstVectorRef, ConstVectorRef) const;

@@ -3,6 +3,8 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <utility>
+#include <variant>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -136,8 +138,8 @@ class PsdCone final : public Cone {
     Eigen::LLT<Matrix> chol_s(smat(s, n_));
     Eigen::LLT<Matrix> chol_z(smat(z, n_));
     if (chol_s.info() != Eigen::Success || chol_z.info() != Eigen::Success) return false;
-    const Matrix ls = chol_s.matrixL();
-    const Matrix lz = chol_z.matrixL();
+    Matrix ls = chol_s.matrixL();
+    Matrix lz = chol_z.matrixL();
     Matrix product(n_, n_);
     product.noalias() = lz.transpose().triangularView<Eigen::Upper>() * ls;
     Vector l;
@@ -166,6 +168,8 @@ class PsdCone final : public Cone {
       w.R_inv = l_inv_sqrt.asDiagonal() * w.R_inv;
     }
     w.V = gram_of_columns(w.R);  // R R'; V_inv stays empty (inverse_gram_of_scaling)
+    w.Ls = std::move(ls);
+    w.Lz = std::move(lz);
     lambda = svec(Matrix(l.asDiagonal()));
     block = std::move(w);
     return true;
@@ -213,11 +217,48 @@ class PsdCone final : public Cone {
   // alpha* = -1 / lambda_min(L^{-1} dV L^{-T}) when that eigenvalue is negative.
   // A diagonal V needs no factorisation: L = diag(v)^{1/2}.
   double max_step(ConstVectorRef v, ConstVectorRef dv) const override {
+    return exact_step(v, dv, nullptr);
+  }
+
+  double max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv) const override {
+    return step_lower_bound(v, dv, nullptr);
+  }
+
+  // With the factor of v that update_scaling kept (PsdScaling::Ls or Lz): the same Eigen LLT of
+  // the same matrix, so the same step, without factoring again.
+  double max_step_lower_bound_at(ConstVectorRef v, ConstVectorRef dv,
+                                 const ConeScaling::Block& block, ScalingSide side) const override {
+    return step_lower_bound(v, dv, kept_factor(block, side, v));
+  }
+
+ private:
+  // The Cholesky factor of smat(v) kept in a PSD scaling block, or nullptr when there is none of
+  // this order or its first column does not reproduce v's (a stale factor, checked in O(n)).
+  const Matrix* kept_factor(const ConeScaling::Block& block, ScalingSide side,
+                            ConstVectorRef v) const {
+    const auto* w = std::get_if<PsdScaling>(&block);
+    if (w == nullptr) return nullptr;
+    const Matrix& l = side == ScalingSide::s ? w->Ls : w->Lz;
+    if (l.rows() != n_ || l.cols() != n_ || n_ == 0) return nullptr;
+    // svec's first n entries are column 0 of V: V_00, then sqrt2 V_i0.
+    const double pivot = l(0, 0);
+    for (Index i = 0; i < n_; ++i) {
+      const double entry = i == 0 ? v(0) : v(i) / M_SQRT2;
+      const double tolerance =
+          8.0 * std::numeric_limits<double>::epsilon() * (std::abs(entry) + std::abs(v(0)));
+      if (!(std::abs(l(i, 0) * pivot - entry) <= tolerance)) return nullptr;
+    }
+    return &l;
+  }
+
+  // max_step with V = L L' for the given factor (nullptr: factor smat(v) here).
+  double exact_step(ConstVectorRef v, ConstVectorRef dv, const Matrix* factor) const {
     if (is_diagonal_svec(v, n_)) {
       const Vector d = diagonal_of_svec(v, n_);
       if (!(d.minCoeff() > 0.0)) return 0.0;
       return step_to_boundary(diagonal_congruence(d, smat(dv, n_)));
     }
+    if (factor != nullptr) return step_with_factor(*factor, smat(dv, n_));
     const Eigen::LLT<Matrix> chol(smat(v, n_));
     if (chol.info() != Eigen::Success) return 0.0;
     return step_with_factor(chol.matrixL(), smat(dv, n_));
@@ -225,8 +266,8 @@ class PsdCone final : public Cone {
 
   // max_step's congruence by products only: M q = D^{-1/2} dV D^{-1/2} q for a diagonal V,
   // L^{-1} dV L^{-T} q otherwise; the test factors V + beta dV itself.
-  double max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv) const override {
-    if (n_ < kStepLanczosMinOrder) return max_step(v, dv);
+  double step_lower_bound(ConstVectorRef v, ConstVectorRef dv, const Matrix* factor) const {
+    if (n_ < kStepLanczosMinOrder) return exact_step(v, dv, factor);
     const int cap = step_lanczos_cap(n_);
     const Matrix dV = smat(dv, n_);
     if (!dV.allFinite()) return 0.0;
@@ -245,9 +286,14 @@ class PsdCone final : public Cone {
       return beta ? *beta : step_to_boundary(M);
     }
     const Matrix V = smat(v, n_);
-    const Eigen::LLT<Matrix> chol(V);
-    if (chol.info() != Eigen::Success) return 0.0;
-    const Matrix L = chol.matrixL();
+    Matrix own_factor;
+    if (factor == nullptr) {
+      const Eigen::LLT<Matrix> chol(V);
+      if (chol.info() != Eigen::Success) return 0.0;
+      own_factor = chol.matrixL();
+      factor = &own_factor;
+    }
+    const Matrix& L = *factor;
     const LanczosEstimate estimate = lanczos_smallest_eigenvalue(
         [&](const Vector& x, Vector& y) {
           const Vector t = L.transpose().triangularView<Eigen::Upper>().solve(x);
@@ -260,7 +306,6 @@ class PsdCone final : public Cone {
     return beta ? *beta : step_with_factor(L, dV);
   }
 
- private:
   // D^{-1/2} dV D^{-1/2} for V = diag(d): the matrix of the step test at a diagonal point.
   static Matrix diagonal_congruence(const Vector& d, const Matrix& dV) {
     const Vector d_inv_sqrt = d.cwiseSqrt().cwiseInverse();

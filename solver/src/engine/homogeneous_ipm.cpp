@@ -278,8 +278,10 @@ void HomogeneousIpm::scale_direction(Direction& d) const {
 // The step to the boundary of s, z in K and tau, kappa >= 0: per cone a verified lower bound at
 // most ~1e-3 short of it (Cone::max_step_lower_bound), which the step fraction dwarfs.
 double HomogeneousIpm::max_step(const Direction& d) const {
-  return limit_by_tau_kappa(d, std::min(cones_.max_step_lower_bound(it_.s, d.ds),
-                                        cones_.max_step_lower_bound(it_.z, d.dz)));
+  // scaling_ was computed at (it_.s, it_.z): the PSD cones reuse its Cholesky factors.
+  return limit_by_tau_kappa(
+      d, std::min(cones_.max_step_lower_bound(it_.s, d.ds, scaling_, ScalingSide::s),
+                  cones_.max_step_lower_bound(it_.z, d.dz, scaling_, ScalingSide::z)));
 }
 
 // The same from the scaled directions (scale_direction): s + alpha ds in K <=> lambda + alpha

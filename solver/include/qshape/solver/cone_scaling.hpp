@@ -55,12 +55,18 @@ struct PsdScaling {
   // R^{-T} R^{-1} (H^{-1} = V_inv (x)s V_inv); empty means "form it": the engine leaves it empty,
   // since only H^{-1} needs it (the reduced Schur complement backend), not the iteration itself.
   Eigen::MatrixXd V_inv;
+  // The Cholesky factors S = Ls Ls', Z = Lz Lz' (lower triangular) of the point the scaling was
+  // computed at; the engine's step lengths from that point reuse them. May be empty.
+  Eigen::MatrixXd Ls, Lz;
 };
 
 // Whether a scaling update forms R^{-1} of its PSD blocks. Only W^{-1}, W^{-T} and H^{-1} need
 // it; a KKT backend that applies W, W' and H alone (KktBackend::inverse_factor) saves its
 // 1.5 matrix products per block and iteration.
 enum class InverseFactor : std::uint8_t { formed, omitted };
+
+// Which side of the scaling point (s, z) a vector belongs to.
+enum class ScalingSide : std::uint8_t { s, z };
 
 // Linear maps of the scaling, applied to a vector of cone rows.
 enum class ScalingOperator : std::uint8_t {
