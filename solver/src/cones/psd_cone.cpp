@@ -132,9 +132,9 @@ class PsdCone final : public Cone {
   // R^{-1} is formed only when asked for (InverseFactor::formed).
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
                       VectorRef lambda, InverseFactor inverse) const override {
-    // Eigen's LLT, not dpotrf (dense/cholesky.hpp), for the factors that enter the iterates:
-    // the endgames of SDPLIB gpp100 and hinf5 and of the weighted-Nyquist Q filter turned out
-    // sensitive to the factors' rounding.
+    // Eigen's LLT, not dpotrf (dense/positive_definite.hpp), for the factors that enter the
+    // iterates (these, kept for the step lengths, too): the endgames of SDPLIB gpp100, hinf5 and
+    // hinf10 and of the weighted-Nyquist Q filter turned out sensitive to their rounding.
     Eigen::LLT<Matrix> chol_s(smat(s, n_));
     Eigen::LLT<Matrix> chol_z(smat(z, n_));
     if (chol_s.info() != Eigen::Success || chol_z.info() != Eigen::Success) return false;
