@@ -10,6 +10,7 @@
 
 #include "cones/cone_set.hpp"
 #include "qshape/solver/problem.hpp"
+#include "solver_test_support.hpp"
 
 namespace qs = qshape::solver;
 namespace qd = qshape::solver::detail;
@@ -18,15 +19,7 @@ namespace {
 
 // svec of a random symmetric positive definite matrix of order n (eigenvalues in [0.05, 3]).
 qs::Vector random_psd_svec(qs::Index n, std::mt19937& rng) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  Eigen::MatrixXd g(n, n);
-  for (qs::Index j = 0; j < n; ++j)
-    for (qs::Index i = 0; i < n; ++i) g(i, j) = normal(rng);
-  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(g).householderQ();
-  std::uniform_real_distribution<double> uniform(0.05, 3.0);
-  Eigen::VectorXd d(n);
-  for (qs::Index i = 0; i < n; ++i) d(i) = uniform(rng);
-  return qs::svec(q * d.asDiagonal() * q.transpose());
+  return qs::svec(qs::testing::random_spectrum(n, 0.05, 3.0, rng));
 }
 
 }  // namespace

@@ -39,6 +39,22 @@ double inf_norm(const Vector& v) {
 
 }  // namespace
 
+Eigen::MatrixXd random_orthogonal(Index n, std::mt19937& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::MatrixXd g(n, n);
+  for (Index j = 0; j < n; ++j)
+    for (Index i = 0; i < n; ++i) g(i, j) = normal(rng);
+  return Eigen::HouseholderQR<Eigen::MatrixXd>(g).householderQ();
+}
+
+Eigen::MatrixXd random_spectrum(Index n, double lo, double hi, std::mt19937& rng) {
+  std::uniform_real_distribution<double> uniform(lo, hi);
+  Eigen::VectorXd d(n);
+  for (Index i = 0; i < n; ++i) d(i) = uniform(rng);
+  const Eigen::MatrixXd q = random_orthogonal(n, rng);
+  return q * d.asDiagonal() * q.transpose();
+}
+
 SparseMatrix sparse(const Eigen::MatrixXd& dense) {
   return dense.sparseView();
 }

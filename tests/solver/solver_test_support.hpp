@@ -13,6 +13,11 @@ namespace qshape::solver::testing {
 
 SparseMatrix sparse(const Eigen::MatrixXd& dense);
 
+// A random orthogonal n x n matrix (Householder QR of a Gaussian one).
+Eigen::MatrixXd random_orthogonal(Index n, std::mt19937& rng);
+// Q diag(d) Q' with Q random_orthogonal and d uniform in [lo, hi].
+Eigen::MatrixXd random_spectrum(Index n, double lo, double hi, std::mt19937& rng);
+
 // Smallest eigenvalue of v over the cones, computed here independently of the engine:
 // min v_i, t - ||u|| (the smaller spectral value t -+ ||u||), lambda_min of the unpacked matrix.
 double independent_margin(const std::vector<ConeSpec>& cones, const Vector& v);

@@ -18,22 +18,8 @@ namespace qd = qshape::solver::detail;
 
 namespace {
 
-Eigen::MatrixXd random_orthogonal(Eigen::Index n, std::mt19937& rng) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  Eigen::MatrixXd g(n, n);
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = 0; i < n; ++i) g(i, j) = normal(rng);
-  return Eigen::HouseholderQR<Eigen::MatrixXd>(g).householderQ();
-}
-
-// Q diag(d) Q' with d uniform in [lo, hi].
-Eigen::MatrixXd random_spectrum(Eigen::Index n, double lo, double hi, std::mt19937& rng) {
-  std::uniform_real_distribution<double> uniform(lo, hi);
-  Eigen::VectorXd d(n);
-  for (Eigen::Index i = 0; i < n; ++i) d(i) = uniform(rng);
-  const Eigen::MatrixXd q = random_orthogonal(n, rng);
-  return q * d.asDiagonal() * q.transpose();
-}
+using qs::testing::random_orthogonal;
+using qs::testing::random_spectrum;
 
 qd::SymmetricProduct product_with(const Eigen::MatrixXd& a) {
   return [&a](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y.noalias() = a * x; };
