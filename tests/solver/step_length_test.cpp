@@ -128,12 +128,12 @@ TEST_CASE("Steps with the scaling's kept Cholesky factors equal those without", 
     REQUIRE(scaling.psd(0).Ls.rows() == n);
     const double step_s = set.max_step_lower_bound(s, ds);
     const double step_z = set.max_step_lower_bound(z, dz);
-    CHECK(set.max_step_lower_bound(s, ds, scaling, qs::ScalingSide::s) == step_s);
-    CHECK(set.max_step_lower_bound(z, dz, scaling, qs::ScalingSide::z) == step_z);
+    CHECK(set.max_step_lower_bound(s, ds, scaling, qd::ScalingSide::s) == step_s);
+    CHECK(set.max_step_lower_bound(z, dz, scaling, qd::ScalingSide::z) == step_z);
     CHECK(std::isfinite(step_s));
     CHECK(std::isfinite(step_z));
     // The s-side factor offered for z (a stale factor): rejected, the step is still z's own.
-    CHECK(set.max_step_lower_bound(z, dz, scaling, qs::ScalingSide::s) == step_z);
+    CHECK(set.max_step_lower_bound(z, dz, scaling, qd::ScalingSide::s) == step_z);
     // And the independent check of the point the step reaches.
     CHECK(qs::testing::independent_margin(cones, s + step_s * ds) > 0.0);
   }

@@ -7,6 +7,7 @@
 //   PSD:      u o v = svec((U V + V U) / 2),         e = svec(I)
 // so that for the NT scaled point lambda = W z = W^{-T} s, lambda o lambda is the scaled
 // complementarity and s'z = e'(lambda o lambda).
+#include <cstdint>
 #include <memory>
 
 #include <Eigen/Core>
@@ -18,6 +19,9 @@ namespace qshape::solver::detail {
 
 using VectorRef = Eigen::Ref<Vector>;
 using ConstVectorRef = Eigen::Ref<const Vector>;
+
+// Which side of the point (s, z) a scaling was computed at a vector belongs to.
+enum class ScalingSide : std::uint8_t { s, z };
 
 class Cone {
  public:

@@ -65,9 +65,6 @@ struct PsdScaling {
 // 1.5 matrix products per block and iteration.
 enum class InverseFactor : std::uint8_t { formed, omitted };
 
-// Which side of the scaling point (s, z) a vector belongs to.
-enum class ScalingSide : std::uint8_t { s, z };
-
 // Linear maps of the scaling, applied to a vector of cone rows.
 enum class ScalingOperator : std::uint8_t {
   W,                    // W
