@@ -25,3 +25,7 @@ endforeach()
 if(TARGET sweep_throughput_bench)
   target_link_libraries(sweep_throughput_bench PRIVATE qshape_experiments)
 endif()
+# The iteration-floor bench times the engine's own kernels (solver/src), as the solver tests do.
+if(TARGET iteration_floor_bench)
+  target_include_directories(iteration_floor_bench PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
+endif()
