@@ -16,12 +16,12 @@
 //   design/nk:N            (n_k <= --max_nk_design) design_optimal_qfilter as a sweep point runs
 //                          it (build, solve, restoration, verification), counter
 //                          outside_solve_s = the design's CPU time minus the solver's wall clock
-//                          (build, restoration and verification; the solve is not descheduled
-//                          here, so the two clocks agree on it).
+//                          (build, restoration and verification; on an otherwise idle machine
+//                          the two clocks agree on the solve).
 // Time is thread CPU time (manual time), one BLAS thread per call (support/blas_context.hpp).
 //
 // Example: iteration_floor_bench --benchmark_out=/tmp/floor.json --benchmark_out_format=json
-//          then python3 bench/iteration_floor_report.py /tmp/floor.json
+//          then python3 bench/iteration_floor_report.py /tmp/floor.json /tmp/floor
 //
 // This benchmark reads engine internals (solver/src), as the solver tests do: the kernels are
 // timed exactly as the engine calls them.
@@ -172,9 +172,10 @@ void bench_structured(benchmark::State& state, int nk, const KernelTimes* times)
   state.SetLabel(std::string(qs::to_string(status)));
 }
 
+// With the default options, as the sweep's Q-filter points call it (automatic backend
+// selection: the diagonal-sum backend for the reduced form).
 void bench_design(benchmark::State& state, int nk) {
-  qf::QFilterSolveOptions options;
-  options.solver.backend = qs::BackendKind::diagonal_sum;
+  const qf::QFilterSolveOptions options;
   double total = 0.0, solve_total = 0.0;
   long long runs = 0;
   std::string status;
