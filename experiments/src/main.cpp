@@ -1,6 +1,7 @@
 // qshape: command line for optimal Q-filter / DDOB design and the conic solver.
 #include <exception>
 #include <iostream>
+#include <new>
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
@@ -30,6 +31,9 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "qshape: error: " << e.what() << "\n";
     return qshape::cli::to_int(ExitCode::bad_input);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "qshape: error: out of memory: the problem is too large for this machine\n";
+    return qshape::cli::to_int(ExitCode::failure);
   } catch (const std::exception& e) {
     std::cerr << "qshape: internal error: " << e.what() << "\n";
     return qshape::cli::to_int(ExitCode::failure);

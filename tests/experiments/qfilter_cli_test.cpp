@@ -144,6 +144,9 @@ TEST_CASE("qfilter bad input: exit code 2 and a message naming the flag", "[cli]
       {paper({"--nk", "8", "--backend", "fast"}), "--backend"},
       {paper({"--nk", "8", "--export-sdpa", "x.dat-s", "--export-form", "dual"}), "--export-form"},
       {{"--fs", "26400", "--f0", "20000", "--bw", "400", "--m", "2", "--nk", "8"}, "--f0"},
+      // About 4.7 TiB: refused before anything is allocated (else std::bad_alloc or the OOM
+      // killer).
+      {paper({"--nk", "100000"}), "--nk: QFilterSpec.fir_order: n_k = 100000 needs about"},
   };
   for (const Case& c : cases) {
     const CliRun run = run_qfilter(c.args);

@@ -21,6 +21,7 @@
 #include "commands/commands.hpp"
 #include "qshape/filters/qdesign/closed_form.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
+#include "qshape/filters/qdesign/qfilter_memory.hpp"
 #include "qshape/filters/systems/elementary_filters.hpp"
 #include "qshape/filters/systems/frequency_response.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
@@ -145,6 +146,15 @@ void validate_spec(const QFilterSpec& spec, const std::vector<std::string>& sour
     const std::string flag = flag_for_field(e.what(), sources);
     if (flag.empty()) throw;
     throw std::invalid_argument(flag + ": " + e.what());
+  }
+}
+
+// check_design_memory names fir_order; on the command line --nk set it.
+void require_design_memory(const QFilterSpec& spec, const filters::QFilterSolveOptions& options) {
+  try {
+    filters::check_design_memory(spec, options);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--nk: ") + e.what());
   }
 }
 
@@ -340,6 +350,7 @@ ExitCode run_qfilter(QFilterArguments args) {
   if (args.method != "optimal" && args.method != "closed-form")
     throw std::invalid_argument("--method: expected optimal or closed-form");
   const filters::QFilterSolveOptions options = solve_options(args);
+  if (args.method == "optimal") require_design_memory(spec, options);
   if (!args.export_sdpa.empty()) {
     if (args.method != "optimal")
       throw std::invalid_argument("--export-sdpa: needs --method optimal");

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "qshape/filters/qdesign/qfilter_design.hpp"
+#include "qshape/filters/qdesign/qfilter_memory.hpp"
 #include "qshape/filters/qdesign/qfilter_reduced_problem.hpp"
 #include "qshape/solver/solve.hpp"
 
@@ -108,6 +109,7 @@ void QFilterSolveOptions::validate() const {
 
 QFilterDesign design_optimal_qfilter(const QFilterSpec& spec, const QFilterSolveOptions& options) {
   options.validate();
+  check_design_memory(spec, options);  // before the problem is built
   if (options.formulation == QFilterFormulation::p_form)
     return solve_built(build_qfilter_problem(spec), options.solver);
   // With BackendKind::automatic the engine detects the diagonal-sum structure itself

@@ -2,6 +2,7 @@
 // Q-filter designs: the optimal design of the paper (Sec. 4) solved by the conic engine, and the
 // result type shared with the closed-form designs (closed_form.hpp), so benchmarks compare like
 // with like.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -149,13 +150,18 @@ struct QFilterSolveOptions {
   // (diagonal_sum applies to the reduced form only).
   solver::Options solver{};
   QFilterFormulation formulation = QFilterFormulation::reduced;
+  // Largest estimated peak memory of a design (qfilter_memory.hpp); 0: the machine's memory (the
+  // smaller of the physical memory and the process's cgroup limit). A larger estimate is an
+  // std::invalid_argument naming fir_order, before anything is allocated.
+  std::size_t memory_limit_bytes = 0;
   // Throws std::invalid_argument naming the field ("options.<field>").
   void validate() const;
 };
 
 // The optimal Q filter of paper Sec. 4 for `spec`, solved by the conic engine in the chosen
 // formulation (both give the same gamma). design.solver_backend names the KKT backend.
-// std::invalid_argument for a bad spec; infeasibility is a status.
+// std::invalid_argument for a bad spec, or for one whose estimated memory exceeds
+// options.memory_limit_bytes (check_design_memory); infeasibility is a status.
 QFilterDesign design_optimal_qfilter(const QFilterSpec& spec,
                                      const QFilterSolveOptions& options = {});
 
