@@ -24,8 +24,8 @@ namespace qshape::filters {
 double estimated_design_bytes(const QFilterSpec& spec, const QFilterSolveOptions& options);
 
 // The limit design_optimal_qfilter enforces: options.memory_limit_bytes, or when that is 0 the
-// smaller of the machine's physical memory and the cgroup limit (/sys/fs/cgroup/memory.max) of
-// the process, when there is one.
+// smaller of the machine's physical memory and the cgroup v2 limit in /sys/fs/cgroup/memory.max
+// (a container's own group), when there is one; read once per process.
 double design_memory_limit_bytes(const QFilterSolveOptions& options);
 
 // Throws std::invalid_argument starting "QFilterSpec.fir_order: " (with n_k, the estimate and the
