@@ -25,6 +25,13 @@ if(QSHAPE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Installed programs and libraries find qshape's libraries relative to themselves, so an installed
+# prefix runs without LD_LIBRARY_PATH: $ORIGIN/<bin-to-lib> for bin/qshape, and $ORIGIN for the
+# libraries, because a RUNPATH is not transitive (libqshape_filters must find libqshape_solver
+# itself, whatever program loads it).
+file(RELATIVE_PATH _qshape_bin_to_lib /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${_qshape_bin_to_lib};$ORIGIN")
+
 # Root of the shared test data (../shared beside the checkout); tests skip when it is absent.
 set(QSHAPE_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Shared test data directory")
 

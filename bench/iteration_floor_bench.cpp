@@ -1,12 +1,12 @@
-// The floor under the structured solve's time (issues 5 and 8): what the kernels that every
-// iteration of the conic engine runs cost at the PSD block's order n = n_k + 2, against the
-// whole solve, side by side in one run. For each n_k, in this order:
+// The floor under the structured solve's time: what the kernels that every iteration of the
+// conic engine runs cost at the PSD block's order n = n_k + 2, against the whole solve, side by
+// side in one run. For each n_k, in this order:
 //   kernel_nt_eigen/nk:N   the NT scaling's symmetric eigendecomposition of order n (the engine's
 //                          own call: dense/symmetric_eigen.hpp, LAPACK dsyevd with vectors);
 //                          every update of the NT scaling of a dense PSD block needs one (the
 //                          eigenvalues of Ls' Z Ls, or an SVD of Lz' Ls, which costs more);
-//   kernel_gram/nk:N       the diagonal-sum Gram matrix of the scaling point (the 2-D FFT
-//                          autocorrelation the issue prescribes, structured/diagonal_sum_gram.hpp),
+//   kernel_gram/nk:N       the diagonal-sum Gram matrix of the scaling point (its 2-D FFT
+//                          autocorrelation, structured/diagonal_sum_gram.hpp),
 //                          once per factorisation;
 //   kernel_product/nk:N    one dense product of order n (the unit the other work is counted in);
 //   structured/nk:N        the solve of qfilter_nk_bench's structured family (paper

@@ -6,8 +6,8 @@ Usage: iteration_floor_report.py BENCHMARK.json PREFIX
 Writes
   PREFIX.md    markdown: per n_k the solve's iterations and time, the two per-iteration kernels
                (NT eigendecomposition, diagonal-sum Gram), their floor iterations x (eigen + gram)
-               against the solve and against the issue-5 time targets; the sweep point's floor at
-               the n_k of the design rows against issue 8's budget
+               against the solve and against the time targets; the sweep point's floor at
+               the n_k of the design rows against the sweep's per-point budget
   PREFIX.dat   gnuplot data and PREFIX.gp, which draws PREFIX.png and PREFIX.svg (log-log: the
                solve, the floor and the targets against n_k)
 and prints the markdown. Standard library only.
@@ -18,7 +18,7 @@ import math
 import sys
 
 UNIT_SECONDS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
-# Issue 5: time to solution of the paper configuration; issue 8: 1000 points/s with 2 jobs on
+# Targets: time to solution of the paper configuration; 1000 sweep points/s with 2 jobs on
 # 2 cores is at most 2 ms of CPU per point and core, with perfect scaling.
 TIME_TARGETS_S = {128: 0.020, 1024: 5.0}
 POINT_BUDGET_S = 2.0 / 1000.0
@@ -73,7 +73,7 @@ def markdown(rows):
         out += (f"\nSweep point at n_k {nk} (design_optimal_qfilter: build, solve, restoration, "
                 f"verification): {ms(d['design_s'])}, of which {ms(d['outside_solve_s'])} outside "
                 f"the solver; the two kernels' floor plus that part: "
-                f"{ms(point_floor)} against issue 8's budget of {ms(POINT_BUDGET_S)} per point "
+                f"{ms(point_floor)} against the sweep's budget of {ms(POINT_BUDGET_S)} per point "
                 f"and core (1000 points/s with 2 jobs, perfect scaling): "
                 f"{point_floor / POINT_BUDGET_S:.2f} of it.\n")
     return out
@@ -113,7 +113,7 @@ plot data index 0 using 1:2 with linespoints lw 2 pt 7 title 'structured solve',
      data index 0 using 1:3 with linespoints lw 2 pt 5 title 'floor: iterations x (NT eigen + Gram)', \\
      data index 0 using 1:4 with lines dashtype 2 title 'iterations x NT eigendecomposition', \\
      data index 0 using 1:5 with lines dashtype 3 title 'iterations x Gram (2-D FFT)', \\
-     data index 1 using 1:2 with points pt 9 ps 2 lc rgb 'red' title 'issue-5 targets'
+     data index 1 using 1:2 with points pt 9 ps 2 lc rgb 'red' title 'time targets'
 set terminal svg size 1100,800 dynamic font ',11'
 set output '{base}.svg'
 replot

@@ -1,4 +1,4 @@
-// The n_k sweep of issue 5: time to solution of the optimal Q filter for the paper configuration
+// The n_k sweep: time to solution of the optimal Q filter for the paper configuration
 // (fs 26.4 kHz, f0 1 kHz, bw 400 Hz, m 2, -50 dB at DC and Nyquist), every method side by side in
 // one run. For each n_k, in this order:
 //   structured/nk:N       reduced (P-free) form, structured diagonal-sum backend
@@ -73,7 +73,7 @@ using qshape::bench::thread_cpu_seconds;
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-// The paper configuration (Sec. 4 / issue 5).
+// The paper configuration (Sec. 4).
 struct PaperConfiguration {
   double sample_rate_hz = 26400.0;
   double center_hz = 1000.0;
@@ -114,7 +114,7 @@ struct SweepOptions {
       {"structured", 1024}, {"generic_p", 64},     {"generic_reduced", 512}, {"csdp_p", 96},
       {"sdpa_p", 96},       {"csdp_reduced", 256}, {"sdpa_reduced", 256}};
   int max_nk_verify = 256;  // verification (H-infinity level sets, LMI eigenvalues) up to here
-  // KKT backend of the structured method: "diagonal_sum" (issue 5's backend, forced) or
+  // KKT backend of the structured method: "diagonal_sum" (the structured backend, forced) or
   // "default" (whatever default_reduced_backend() returns).
   std::string structured_backend = "diagonal_sum";
   fs::path work_dir = "qfilter_nk_files";  // SDPA files and solver outputs
@@ -375,9 +375,9 @@ void register_sweep(const SweepOptions& options) {
   }
 }
 
-// The cost in the number p of magnitude bounds (issue 5: linear in p): the structured method at
-// n_k = bounds_nk with the paper's two -50 dB bounds and p - 2 more of -30 dB spread evenly over
-// 3 to 13 kHz (the MA band, where |Q| must stay small).
+// The cost in the number p of magnitude bounds (it should grow linearly in p): the structured
+// method at n_k = bounds_nk with the paper's two -50 dB bounds and p - 2 more of -30 dB spread
+// evenly over 3 to 13 kHz (the MA band, where |Q| must stay small).
 qf::QFilterSpec spec_with_bounds(int nk, int bounds) {
   qf::QFilterSpec spec = PaperConfiguration{}.spec(nk);
   const int extra = bounds - static_cast<int>(spec.constraints.size());
@@ -408,7 +408,7 @@ void print_help_footer() {
 int main(int argc, char** argv) {
   SweepOptions options;
   CLI::App app{
-      "Issue-5 n_k sweep of the optimal Q filter: structured backend, generic engine, "
+      "n_k sweep of the optimal Q filter: structured backend, generic engine, "
       "closed forms, CSDP and SDPA side by side"};
   app.allow_extras();  // --benchmark_* flags go to Google Benchmark
   app.set_help_flag();

@@ -1,12 +1,12 @@
 #!/usr/bin/python3
-"""Turns the Google Benchmark JSON of qfilter_nk_bench into the issue-5 report.
+"""Turns the Google Benchmark JSON of qfilter_nk_bench into the n_k report.
 
 Usage: qfilter_nk_report.py BENCHMARK.json PREFIX [--machine TEXT] [--load TEXT]
 
 Writes
   PREFIX.csv        one row per benchmark (method, n_k, CPU seconds, counters, status)
   PREFIX_ratios.md  markdown: speed-up of the structured method over every other method per n_k,
-                    gamma agreement, the closed forms, the exponent fit and the issue-5 targets
+                    gamma agreement, the closed forms, the exponent fit and the time targets
   PREFIX_time.dat   gnuplot data (one block per method) and PREFIX.gp, the script that draws
                     PREFIX.png and PREFIX.svg (log-log time to solution against n_k)
 and prints the markdown. Standard library only.
@@ -201,7 +201,7 @@ def markdown(rows, machine, load):
             out.append(f"| {r['nk']} | {fmt_time(total)} | " + " | ".join(cells) + " |")
         out.append("")
 
-    # The issue-5 targets.
+    # The time and ratio targets.
     def solved_time(m, nk):
         r = by.get((m, nk))
         return r["time_s"] if r and not r["error"] and r["solved"] == 1 else None
@@ -209,7 +209,7 @@ def markdown(rows, machine, load):
     def verdict(ok):
         return "not measured" if ok is None else ("met" if ok else "NOT met")
 
-    out.append("Issue-5 targets:")
+    out.append("Targets:")
     out.append("")
     t128, t1024 = solved_time("structured", 128), solved_time("structured", 1024)
     out.append(f"- n_k = 128 <= 20 ms: {fmt_time(t128)}, "
@@ -246,7 +246,7 @@ def bounds_section(rows):
         per = r.get("time_per_iteration_s")
         out.append(f"| {r['bounds']} | {fmt_time(r['time_s'])} | {r.get('ipm_iterations') or '-'} "
                    f"| {fmt_time(per)} | {r['status']} |")
-    # Per-iteration time = a + b p: linear growth shows as a straight line (issue 5).
+    # Per-iteration time = a + b p: linear growth shows as a straight line.
     pts = [(r["bounds"], r["time_per_iteration_s"]) for r in rows
            if r.get("time_per_iteration_s") and not r["error"]]
     if len(pts) >= 2:
@@ -290,7 +290,7 @@ def write_plot(rows, prefix, title):
         style = ("with lines dashtype 2 lw 1.5" if "fixed order" in name
                  else "with linespoints lw 2 pt 7 ps 0.8")
         plots.append(f"data index {i} using 1:2 {style} title '{name}'")
-    # A slope-3 guide through the structured point nearest n_k = 128 (issue 5 asks <= 3.2).
+    # A slope-3 guide through the structured point nearest n_k = 128 (the target is <= 3.2).
     ref = sorted(((abs(math.log(r["nk"] / 128)), r["nk"], r["time_s"]) for r in rows
                   if r["method"] == "structured" and r["time_s"] and r["solved"] == 1))
     if ref:

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The floor under the structured solve (issues 5 and 8): builds iteration_floor_bench (Release),
+# The floor under the structured solve: builds iteration_floor_bench (Release),
 # runs it with JSON output and turns the JSON into a markdown table and a log-log plot.
 # Usage: bench/run_iteration_floor.sh [BUILD_DIR] [OUTPUT_DIR] [extra iteration_floor_bench flags...]
 #   BUILD_DIR   default build/bench (configured Release with QSHAPE_BUILD_BENCH=ON)

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Issue-5 n_k sweep: builds qfilter_nk_bench (Release), runs it with JSON output and turns the
+# The n_k sweep: builds qfilter_nk_bench (Release), runs it with JSON output and turns the
 # JSON into a CSV table, a log-log plot (PNG + SVG) and a markdown ratio table.
 # Usage: bench/run_qfilter_nk.sh [BUILD_DIR] [OUTPUT_DIR] [extra qfilter_nk_bench flags...]
 #   BUILD_DIR   default build/bench (configured Release with QSHAPE_BUILD_BENCH=ON)

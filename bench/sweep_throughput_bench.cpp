@@ -1,4 +1,4 @@
-// Sweep throughput of issue 8: optimal Q-filter design points at n_k = 32 with the paper's
+// Sweep throughput: optimal Q-filter design points at n_k = 32 with the paper's
 // constraints (-50 dB at DC and Nyquist), run through the sweep runner exactly as
 // `qshape sweep` runs them (point generation, thread pool, evaluation with its verification,
 // atomic points.csv/jsonl), with --jobs 1 and --jobs 2 side by side in one run.
@@ -83,7 +83,7 @@ void bench_sweep(benchmark::State& state, const ThroughputOptions* options, int 
 
 int main(int argc, char** argv) {
   ThroughputOptions options;
-  CLI::App app{"Sweep throughput (issue 8): Q-filter design points per second, 1 and 2 jobs"};
+  CLI::App app{"Sweep throughput: Q-filter design points per second, 1 and 2 jobs"};
   app.allow_extras();  // --benchmark_* flags go to Google Benchmark
   app.add_option("--points", options.points, "Points per sweep (f0 from 500 to 3500 Hz)")
       ->check(CLI::Range(2, 1000000));

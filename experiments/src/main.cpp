@@ -8,12 +8,16 @@
 
 #include "commands/commands.hpp"
 #include "qshape/solver/allocator.hpp"
+#include "qshape/solver/dense_kernels.hpp"
 
 int main(int argc, char** argv) {
   using qshape::cli::ExitCode;
   // Sweeps and case studies solve problem after problem: freed matrices are kept for reuse
   // instead of being faulted in again (allocator.hpp). Unsupported allocators are left alone.
   qshape::solver::tune_allocator_for_repeated_solves();
+  // One BLAS thread per call (QSHAPE_BLAS_THREADS overrides): results that do not depend on the
+  // machine's core count (dense_kernels.hpp).
+  qshape::solver::set_blas_threads_from_environment();
   CLI::App app{"qshape: optimal Q-filter and disturbance-observer design"};
   app.require_subcommand(1);
   qshape::cli::CommandContext context;

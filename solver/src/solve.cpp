@@ -1,5 +1,4 @@
 #include "qshape/solver/solve.hpp"
-#include "dense/blas_threads.hpp"
 
 #include <chrono>
 
@@ -9,7 +8,6 @@ namespace qshape::solver {
 
 SolveResult solve(const ConicProblem& problem, const Options& options) {
   const auto start = std::chrono::steady_clock::now();
-  detail::apply_default_blas_threads();
   validate(problem);
   options.validate();
   // validate() accepts A (or G) with zero columns when it has no rows; give them full shape.

@@ -1,5 +1,5 @@
 // Closed forms (6-11) and their two-DDOB extension against the block-diagram interconnection of
-// Fig. 2, on a 2000-point grid (issue 4 acceptance: agreement to 1e-9).
+// Fig. 2, on a 2000-point grid (agreement to 1e-9).
 #include <catch2/catch.hpp>
 
 #include <cmath>

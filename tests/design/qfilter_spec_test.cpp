@@ -1,4 +1,4 @@
-// Bad input to the optimal Q-filter specification: each error of issue 4 names its field.
+// Bad input to the optimal Q-filter specification: each error names its field.
 #include <limits>
 
 #include <catch2/catch.hpp>

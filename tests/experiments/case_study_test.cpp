@@ -1,4 +1,4 @@
-// The main job, shortened: the acceptance numbers of issue 7 and its bad-input cases.
+// The main job, shortened: the paper's claims and the bad-input cases.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -51,6 +51,16 @@ TEST_CASE("the shortened case study meets the paper's claims", "[case_study]") {
   CHECK(s.q2.db_nyquist <= -50.0 + 1e-4);
   CHECK(s.stable);
   CHECK(s.mu_peak < 1.0);
+  // Both judgements in words: P̂1 keeps the VCM's two rigid-body poles at z = 1, so the MA
+  // observer's copy of it leaves exactly two poles of the implemented loop on the circle.
+  CHECK(s.stability_statement.disturbance_maps == "stable");
+  CHECK(s.stability_statement.implemented_loop == "not stable");
+  CHECK_THAT(s.stability_statement.explanation, Catch::StartsWith("2 pole(s)") &&
+                                                    Catch::Contains("copy of P̂1 (VCM)") &&
+                                                    Catch::Contains("MA observer"));
+  CHECK_THAT(qe::summary_text(s), !Catch::Contains("verdict") &&
+                                      Catch::Contains("(Theorem 1): stable\n") &&
+                                      Catch::Contains("implemented loop: not stable: 2 pole(s)"));
   // the simulated PES spectra agree with |S|^2 x the disturbance spectrum (99.9 % intervals)
   CHECK(s.spectrum_check_bins > 300);
   CHECK(s.spectrum_check_outside_baseline <= 0.01);
@@ -67,6 +77,9 @@ TEST_CASE("the shortened case study meets the paper's claims", "[case_study]") {
   CHECK(j["sensitivity_db"]["1000"].contains("baseline"));
   CHECK(j["sensitivity_db"]["3000"].contains("ddob"));
   CHECK(j["pes_reduction_ratio"].get<double>() == Approx(s.pes_reduction_ratio));
+  CHECK(j["stability"]["maps_from_d_and_n"] == "stable");
+  CHECK(j["stability"]["implemented_loop"] == "not stable");
+  CHECK(j["stability"]["explanation"] == s.stability_statement.explanation);
   REQUIRE(j["figures"].size() == 14);  // 7 figures x (png, svg)
   for (const auto& f : j["figures"]) {
     const auto path = dir / f.get<std::string>();

@@ -1,4 +1,4 @@
-// The main job's unstable-design case (issue 7, "Bad config"): a Q specification whose loop with
+// The main job's unstable-design case (a bad config): a Q specification whose loop with
 // the true plant is unstable stops the run with a message naming the Q keys and what to change,
 // and nothing is written.
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Every bad-input case of issue 2 throws std::invalid_argument naming the parameter.
+// Every bad-input case throws std::invalid_argument naming the parameter.
 #include <catch2/catch.hpp>
 
 #include <limits>

@@ -142,6 +142,7 @@ CaseStudyComputation compute_case_study(const CaseStudyConfig& config,
     const LoopAnalysis& loop = out.loop;
     summary.stability_verdict = loop.stability.verdict;
     summary.stable = maps_from_disturbance_stable(loop.stability);
+    summary.stability_statement = describe_stability(loop.stability, "VCM", "MA");
     summary.stability_messages = loop.stability.messages;
     summary.closed_loop_spectral_radius = loop.stability.spectral_radius;
     summary.mu_peak = loop.mu_peak;

@@ -1,5 +1,5 @@
 #pragma once
-// The main job (issue 7): reproduce Section 5 of DSCC 2012 on the reconstructed dual-stage plant.
+// The main job: reproduce Section 5 of DSCC 2012 on the reconstructed dual-stage plant.
 //   1. plants P1, P2, nominal models P̂1 (m1), P̂2 (m2), baseline controller C = [C1, C2];
 //   2. optimal band-pass Q1 (VCM DDOB) and Q2 (MA DDOB), Theorem 1 and the mu of (12) with the
 //      weights W1, W2 from the model error P vs P̂;
@@ -18,6 +18,7 @@
 #include "case_study/loop_analysis_step.hpp"
 #include "case_study/plants_step.hpp"
 #include "case_study/simulation_step.hpp"
+#include "case_study/stability_statement.hpp"
 #include "config/case_study_config.hpp"
 #include "qshape/filters/dob/nominal_stability.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
@@ -69,6 +70,7 @@ struct CaseStudySummary {
   // n (all the simulation and S see) are stable and only copies of the marginally stable P̂1
   // rigid body inside the observer are not; the verdict and its messages are reported as well.
   bool stable = false;
+  StabilityStatement stability_statement;  // both judgements in words (stability_statement.hpp)
   filters::NominalStabilityVerdict stability_verdict = filters::NominalStabilityVerdict::unstable;
   std::vector<std::string> stability_messages;
   double closed_loop_spectral_radius = 0.0;
@@ -147,7 +149,7 @@ CaseStudyComputation compute_case_study(const CaseStudyConfig& config,
 CaseStudySummary run_case_study(const CaseStudyConfig& config, const std::filesystem::path& out_dir,
                                 const CaseStudyProgressCallback& progress = {});
 
-// The summary as JSON text (the keys of issue 7 plus the details above).
+// The summary as JSON text (the acceptance keys of the case study plus the details above).
 std::string summary_json(const CaseStudySummary& summary, const CaseStudyConfig& config);
 // The one-screen human summary.
 std::string summary_text(const CaseStudySummary& summary);

@@ -66,6 +66,7 @@ IeejCaseStudySummary run_ieej_case_study(const CaseStudyConfig& config,
     summary.q1 = nominal_design.q1;
     summary.q2 = nominal_design.q2;
     summary.theorem1_verdict = filters::to_string(design.theorem1.verdict);
+    summary.theorem1_statement = describe_stability(design.theorem1, "VCM", "PZT");
     summary.theorem1_messages = design.theorem1.messages;
     summary.theorem1_spectral_radius = design.theorem1.spectral_radius;
 

@@ -1,5 +1,5 @@
 #pragma once
-// The public benchmark case of issue 7 (experiments/configs/ieej-benchmark.toml): DDOBs on the
+// The public benchmark case (experiments/configs/ieej-benchmark.toml): DDOBs on the
 // IEEJ dual-stage HDD benchmark.
 //   1. the benchmark's plants for every case, its controllers Cd_vcm, Cd_pzt and multirate filters
 //      Fm_vcm, Fm_pzt, and the nominal models P̂1, P̂2 fitted on the nominal case (ieej_models);
@@ -35,6 +35,7 @@ struct IeejCaseStudySummary {
   IeejBand band1, band2;
   QFilterSummary q1, q2;
   std::string theorem1_verdict;
+  StabilityStatement theorem1_statement;  // the loop with P = P̂, in words
   std::vector<std::string> theorem1_messages;
   double theorem1_spectral_radius = 0.0;
   std::vector<IeejCaseRow> cases;

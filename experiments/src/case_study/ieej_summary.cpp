@@ -45,7 +45,7 @@ std::string verdict(const IeejLoopPoles& p) {
 
 std::string ieej_summary_json(const IeejCaseStudySummary& s, const CaseStudyConfig& config) {
   nlohmann::json j;
-  j["case_study"] = "IEEJ dual-stage HDD benchmark with VCM and PZT DDOBs (issue 7)";
+  j["case_study"] = "IEEJ dual-stage HDD benchmark with VCM and PZT DDOBs";
   j["config_source"] = s.config_source;
   j["benchmark_data"] = s.data_file;
   j["sample_rate_hz"] = s.sample_rate_hz;
@@ -73,7 +73,10 @@ std::string ieej_summary_json(const IeejCaseStudySummary& s, const CaseStudyConf
       "ieej.pzt_search_hz for the PZT DDOB); bandwidth_hz as configured";
   j["vcm_ddob"] = band_json(s.band1, s.q1);
   j["pzt_ddob"] = band_json(s.band2, s.q2);
-  j["theorem1"] = {{"verdict", s.theorem1_verdict},
+  j["theorem1"] = {{"maps_from_d_and_n", s.theorem1_statement.disturbance_maps},
+                   {"implemented_loop", s.theorem1_statement.implemented_loop},
+                   {"explanation", s.theorem1_statement.explanation},
+                   {"verdict", s.theorem1_verdict},
                    {"messages", s.theorem1_messages},
                    {"spectral_radius", number(s.theorem1_spectral_radius)},
                    {"description", "loop with P = P̂ (the nominal models), Theorem 1"}};
@@ -171,8 +174,9 @@ std::string ieej_summary_text(const IeejCaseStudySummary& s) {
   };
   q_line("VCM DDOB", s.band1, s.q1);
   q_line("PZT DDOB", s.band2, s.q2);
-  o << fmt::format("Theorem 1  P = P̂: {} (spectral radius {:.9f})\n", s.theorem1_verdict,
-                   s.theorem1_spectral_radius);
+  o << fmt::format("Theorem 1  with P = P̂: maps from d and n {}; implemented loop {}: {}\n",
+                   s.theorem1_statement.disturbance_maps, s.theorem1_statement.implemented_loop,
+                   s.theorem1_statement.explanation);
   o << fmt::format("{:<6} {:>10} {:>10} {:>6} {:>10} {:>10} {:>9} {:>9} {:>22} {:>7} {:>7}\n",
                    "case", "PES base", "PES DDOB", "ratio", "y_c base", "y_c DDOB", "PZT base",
                    "PZT DDOB", "stability (loop poles)", "mu", "mu base");

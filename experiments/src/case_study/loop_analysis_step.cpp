@@ -28,7 +28,8 @@ bool maps_from_disturbance_stable(const filters::NominalStabilityReport& r) {
                      r.flags.has(NominalStabilityIssue::q2_unstable) ||
                      r.flags.has(NominalStabilityIssue::inverse1_unstable) ||
                      r.flags.has(NominalStabilityIssue::inverse2_unstable);
-  return copies && !other && r.spectral_radius <= 1.0 + 1e-6;
+  return copies && !other && r.implemented_poles_outside <= r.copy_poles_outside &&
+         r.spectral_radius <= 1.0 + 1e-6;
 }
 
 filters::Ddob make_case_study_ddob(const CaseStudyPlants& plants, int m1, int m2,

@@ -51,7 +51,8 @@ LoopAnalysis analyze_case_study_loop(const CaseStudyConfig& config, const CaseSt
                                      UnstableLoopHandling unstable = UnstableLoopHandling::reject);
 
 // True when the maps from d and n are stable: verdict stable or hidden_modes_unstable, or
-// `unstable` only through marginal (|z| = 1) poles of copies of P̂ inside the observers.
+// `unstable` only through marginal (|z| = 1) poles of copies of P̂ inside the observers (no more
+// poles of the implemented loop on or outside the circle than those copies have).
 bool maps_from_disturbance_stable(const filters::NominalStabilityReport& report);
 
 // S of the true plant at the given frequencies (Hz) for a DDOB configuration.

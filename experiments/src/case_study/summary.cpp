@@ -32,7 +32,7 @@ nlohmann::json q_json(const QFilterSummary& q) {
 
 std::string summary_json(const CaseStudySummary& s, const CaseStudyConfig& config) {
   nlohmann::json j;
-  // The keys required by issue 7.
+  // The acceptance keys of the case study (tests/experiments/case_study_test.cpp).
   j["pes_3sigma_baseline"] = number(s.pes_3sigma_baseline);
   j["pes_3sigma_ddob"] = number(s.pes_3sigma_ddob);
   j["pes_reduction_ratio"] = number(s.pes_reduction_ratio);
@@ -62,7 +62,15 @@ std::string summary_json(const CaseStudySummary& s, const CaseStudyConfig& confi
                         {"gain_margin_db", number(s.baseline_gain_margin_db)}};
   j["q1"] = q_json(s.q1);
   j["q2"] = q_json(s.q2);
-  j["stability"] = {{"verdict", filters::to_string(s.stability_verdict)},
+  // `stable` (above) is the first of the two judgements; both are spelled out here.
+  j["stability"] = {{"maps_from_d_and_n", s.stability_statement.disturbance_maps},
+                    {"implemented_loop", s.stability_statement.implemented_loop},
+                    {"explanation", s.stability_statement.explanation},
+                    {"stable_means",
+                     "every map from the disturbance d and the noise n to the PES and the inputs "
+                     "is stable (Theorem 1); the implemented loop's own poles are judged under "
+                     "implemented_loop"},
+                    {"verdict", filters::to_string(s.stability_verdict)},
                     {"messages", s.stability_messages},
                     {"closed_loop_spectral_radius", number(s.closed_loop_spectral_radius)}};
   j["mu_peak_hz"] = number(s.mu_peak_hz);
@@ -114,9 +122,12 @@ std::string summary_text(const CaseStudySummary& s) {
       s.baseline_crossover_hz, s.baseline_phase_margin_deg, s.baseline_gain_margin_db);
   q_line("Q1 (VCM)", s.q1);
   q_line("Q2 (MA)", s.q2);
-  o << fmt::format("Stability  Theorem 1: {} (verdict {}), mu peak {:.3f} at {:.0f} Hz ({})\n",
-                   s.stable ? "stable" : "NOT stable", filters::to_string(s.stability_verdict),
-                   s.mu_peak, s.mu_peak_hz, s.mu_peak < 1.0 ? "< 1, robustly stable" : ">= 1");
+  const StabilityStatement& st = s.stability_statement;
+  o << fmt::format("Stability  maps from d and n to PES and inputs (Theorem 1): {}\n",
+                   st.disturbance_maps);
+  o << fmt::format("           implemented loop: {}: {}\n", st.implemented_loop, st.explanation);
+  o << fmt::format("Robustness mu peak {:.3f} at {:.0f} Hz ({})\n", s.mu_peak, s.mu_peak_hz,
+                   s.mu_peak < 1.0 ? "< 1, robustly stable" : ">= 1, robust stability not shown");
   for (const auto& [hz, v] : s.sensitivity_db)
     o << fmt::format(
         "S at {:>5} Hz  baseline {:7.1f} dB, with DDOB {:7.1f} dB ({:.1f} dB deeper)\n", hz,

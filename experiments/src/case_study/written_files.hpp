@@ -1,6 +1,6 @@
 #pragma once
-// What a case study has written so far, so that a failure can say which files exist (issue 7:
-// nothing is written half-way without saying so). Shared by the paper and the IEEJ case.
+// What a case study has written so far, so that a failure can say which files exist (nothing
+// is written half-way without saying so). Shared by the paper and the IEEJ case.
 #include <filesystem>
 #include <string>
 #include <string_view>

@@ -1,4 +1,4 @@
-// `qshape run [CONFIG.toml] [--out DIR]`: the main job, the DSCC 2012 case study (issue 7). Without
+// `qshape run [CONFIG.toml] [--out DIR]`: the main job, the DSCC 2012 case study. Without
 // a config it runs the built-in experiments/configs/paper.toml; plant.model = "ieej_benchmark"
 // runs the IEEJ benchmark case (experiments/configs/ieej-benchmark.toml). Progress goes to stderr,
 // the one-screen summary to stdout, results and figures to DIR (default results/paper).

@@ -151,6 +151,7 @@ NominalStabilityReport analyze_nominal_stability(const DisoPlant& plant,
                std::to_string(j));
     }
   }
+  r.copy_poles_outside = hidden_outside;
   r.characteristic_polynomial = chi;
   r.characteristic_roots = chi.roots();
   r.characteristic_spectral_radius = max_abs(r.characteristic_roots);
@@ -162,6 +163,7 @@ NominalStabilityReport analyze_nominal_stability(const DisoPlant& plant,
                                           r.closed_loop_poles.data() + r.closed_loop_poles.size());
   r.spectral_radius = max_abs(poles);
   const int implementation_outside = count_outside(poles, radius);
+  r.implemented_poles_outside = implementation_outside;
   if (implementation_outside > 0) {
     flag(NominalStabilityIssue::closed_loop_unstable,
          std::to_string(implementation_outside) +

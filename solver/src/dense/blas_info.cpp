@@ -4,9 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
-#include <mutex>
 
-#include "dense/blas_threads.hpp"
 #include "qshape/solver/dense_kernels.hpp"
 
 namespace qshape::solver {
@@ -33,19 +31,7 @@ int threads_from_environment() {
   return threads;
 }
 
-// At load time, so that the filters' products before any solve run under the same setting.
-const bool kDefaultApplied = (detail::apply_default_blas_threads(), true);
-
 }  // namespace
-
-namespace detail {
-
-void apply_default_blas_threads() {
-  static std::once_flag once;
-  std::call_once(once, [] { set_blas_threads(threads_from_environment()); });
-}
-
-}  // namespace detail
 
 BlasInfo blas_info() {
   BlasInfo info;
@@ -67,6 +53,11 @@ bool set_blas_threads(int threads) {
   if (set_threads == nullptr || threads < 1) return false;
   set_threads(threads);
   return true;
+}
+
+int set_blas_threads_from_environment() {
+  const int threads = threads_from_environment();
+  return set_blas_threads(threads) ? threads : 0;
 }
 
 }  // namespace qshape::solver

@@ -2,8 +2,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include <qshape/filters/version.hpp>
-#include <qshape/solver/problem.hpp>
+// The umbrella headers: each must compile on its own in a user program.
+#include <qshape/filters.hpp>
+#include <qshape/solver.hpp>
 
 int main() {
   Eigen::MatrixXd X(2, 2);

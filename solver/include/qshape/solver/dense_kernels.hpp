@@ -24,10 +24,16 @@ struct BlasInfo {
 BlasInfo blas_info();
 
 // Sets the threads per BLAS call (OpenBLAS only); false when the BLAS has no such setting. It is
-// process-wide, as the BLAS's own setting is. The library sets 1 when it is loaded (or
-// QSHAPE_BLAS_THREADS): with a threaded OpenBLAS the rounding, and on hard problems the
-// iteration path, would otherwise depend on the number of cores; sweeps parallelise over
-// points instead. More threads can pay off for one large solve (n_k in the thousands).
+// process-wide, as the BLAS's own setting is, so the library never calls it by itself: loading
+// or calling qshape leaves the BLAS as the program configured it. Programs that want
+// machine-independent results call it with 1 (as `qshape`, the benchmarks and the tests do):
+// with a threaded OpenBLAS the rounding, and on hard problems the iteration path, depend on the
+// number of threads; sweeps parallelise over points instead. More threads can pay off for one
+// large solve (n_k in the thousands).
 bool set_blas_threads(int threads);
+
+// set_blas_threads(QSHAPE_BLAS_THREADS), 1 when the variable is unset; a malformed value is
+// reported on stderr and 1 used. Returns the count set, 0 when the BLAS has no such setting.
+int set_blas_threads_from_environment();
 
 }  // namespace qshape::solver

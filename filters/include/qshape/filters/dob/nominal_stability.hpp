@@ -85,6 +85,10 @@ struct NominalStabilityReport {
   Eigen::VectorXcd closed_loop_poles;
   double spectral_radius = 0.0;                 // max |closed_loop_poles|
   double characteristic_spectral_radius = 0.0;  // max |characteristic_roots|
+  // Poles with |z| >= 1 - stability_margin - marginal_tolerance: of the implemented loop, and of
+  // the copies of P̂_j that the active observers run (the modes d and n cannot excite).
+  int implemented_poles_outside = 0;
+  int copy_poles_outside = 0;
 };
 
 NominalStabilityReport analyze_nominal_stability(const DisoPlant& plant,

@@ -68,7 +68,7 @@ struct ConstraintCheck {
 };
 
 // Independent checks of a design: every number recomputed from the taps / Q, not taken from the
-// solver. Tolerances are those of issue 4.
+// solver. Each check's tolerance is given beside it.
 struct QFilterVerification {
   double hinf_k = 0.0;  // ||K||_inf by the certified level-set routine (NaN without FIR K)
   double hinf_k_relative_error = 0.0;  // |hinf_k - gamma| / gamma (NaN when not applicable)
