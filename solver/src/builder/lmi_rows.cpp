@@ -1,9 +1,12 @@
 // ProblemBuilder::add_lmi: F0 + sum_i x_i F_i >= 0 as s = svec(F(x)) = h - G x, that is
 // h = svec(F0) and G(:, i) = -svec(F_i) (lower triangle column by column, off-diagonal entries
 // of the symmetric part (F + F')/2 times sqrt(2), as svec() of problem.hpp).
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "qshape/solver/builder.hpp"
 

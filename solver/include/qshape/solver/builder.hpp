@@ -5,11 +5,12 @@
 //
 //     minimise c'x  s.t.  A x = b,  s = h - G x in K,
 //
-// with the signs and the svec packing (sqrt(2) off the diagonal) done here:
-//   equality      e == r        A row a, b = r - e0          (e = a'x + e0)
-//   inequality    e <= r        G row a, h = r - e0          (s = r - e)
-//                 e >= r        G row -a, h = e0 - r         (s = e - r)
-//   second order  ||(e_1..e_k)|| <= e_0   G rows -a_i, h_i = e0_i: s = (e_0, e_1, .., e_k)
+// with the signs and the svec packing (sqrt(2) off the diagonal) done here, for expressions
+// e = a'x + d (d the constant):
+//   equality      e == r        A row a, b = r - d           (A x - b = e - r)
+//   inequality    e <= r        G row a, h = r - d           (s = r - e)
+//                 e >= r        G row -a, h = d - r          (s = e - r)
+//   second order  ||(e_1..e_k)|| <= e_0   G rows -a_i, h_i = d_i: s = (e_0, e_1, .., e_k)
 //   LMI           F0 + sum_i x_i F_i >= 0   G(:, i) = -svec(F_i), h = svec(F0): smat(s) = F(x)
 //   PSD matrix variable X   G = -I on svec(X), h = 0: s = svec(X)
 //
@@ -23,8 +24,9 @@
 // blocks in the order they were added, each block consecutive.
 //
 // Every error is a std::invalid_argument naming the constraint (`constraint "name"`, or
-// `constraint #k` when unnamed, k counting all constraints from 0) or the variable block, and the
-// field (lhs, rhs, bound, entries[i], F0, terms[i].matrix, terms[i].variable).
+// `constraint #k` when unnamed, k counting all constraints from 0, the cones of PSD matrix
+// variables included) or the variable block, and the field (lhs, rhs, bound, entries[i], F0,
+// terms[i].matrix, terms[i].variable).
 #include <cstdint>
 #include <memory>
 #include <optional>
