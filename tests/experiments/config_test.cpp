@@ -111,6 +111,17 @@ TEST_CASE("config errors name the key and the line", "[config]") {
     CHECK_THAT(error_of("[constraints]\nextra = [{ hz = 2000.0 }]\n"),
                Catch::Contains("key 'constraints.extra[0].db': missing"));
   }
+  SECTION("list elements and unset defaults are named at a line") {
+    // An element of a list: the line of the list (paper.toml's fs = 26.4 kHz).
+    CHECK_THAT(error_of("[figure6]\nvcm_centers_hz = [100, 20000]\n"),
+               Catch::StartsWith("bad.toml:2: key 'figure6.vcm_centers_hz[1]': expected a "
+                                 "frequency below Nyquist"));
+    // A default of [ieej] set in no file, out of range for the sample rate the user gave.
+    CHECK_THAT(error_of("[plant]\nmodel = \"ieej_benchmark\"\nsample_rate_hz = 5990\n[q1]\n"
+                        "center_hz = 1000\n[q2]\ncenter_hz = 2000\nbandwidth_hz = 500\n"),
+               Catch::StartsWith("bad.toml:3: key 'plant.sample_rate_hz': Nyquist") &&
+                   Catch::Contains("default ieej.vcm_search_hz (up to 3000"));
+  }
   SECTION("syntax error") {
     CHECK_THAT(error_of("[q1]\ncenter_hz = = 3\n"),
                Catch::StartsWith("bad.toml:2: TOML syntax error"));

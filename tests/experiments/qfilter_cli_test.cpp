@@ -155,6 +155,13 @@ TEST_CASE("qfilter bad input: exit code 2 and a message naming the flag", "[cli]
     CHECK(run.err.find(c.flag) != std::string::npos);
   }
   std::filesystem::remove(csv);
+  // The reader refuses a non-finite bound itself, at its line.
+  const std::filesystem::path inf_csv = temp_file("inf.csv");
+  std::ofstream(inf_csv) << "hz,db\n0,-50\n1000,inf\n";
+  const CliRun run = run_qfilter(paper({"--nk", "8", "--constraints", inf_csv.string()}));
+  CHECK(run.exit_code == 2);
+  CHECK_THAT(run.err, Catch::Contains(inf_csv.string() + ":3: db: 'inf' is not a finite number"));
+  std::filesystem::remove(inf_csv);
 }
 
 TEST_CASE("qfilter --backend generic and structured agree", "[cli][qfilter]") {

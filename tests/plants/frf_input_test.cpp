@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <string>
 
 #include "qshape/filters/fit/model_fit.hpp"
 #include "qshape/filters/fit/nmp_replacement.hpp"
@@ -47,6 +48,14 @@ TEST_CASE("FRF csv: each bad input names the line", "[fit][input]") {
   CHECK_THROWS_WITH(parse("freq,real,imag\n10,1,0\n"), Contains("frf.csv:1") && Contains("header"));
   CHECK_THROWS_WITH(parse("hz,re,im\n"), Contains("no data rows"));
   CHECK_THROWS_WITH(parse("hz,re,im\n-1,1,0\n"), Contains("frf.csv:2") && Contains("negative"));
+  // 7000 dB is |H| = 10^350, beyond the largest double.
+  CHECK_THROWS_WITH(parse("hz,mag_db,phase_deg\n10,0,0\n20,7000,0\n"),
+                    Contains("frf.csv:3") && Contains("overflows"));
+  // A NUL inside a field ends no number: "1\0x" is not 1.
+  std::string nul = "hz,re,im\n10,1";
+  nul += '\0';
+  nul += "x,0\n";
+  CHECK_THROWS_WITH(parse(nul), Contains("frf.csv:2") && Contains("cannot parse"));
 }
 
 TEST_CASE("fit: impossible order and too few points", "[fit][input]") {

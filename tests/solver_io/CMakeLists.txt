@@ -19,42 +19,4 @@ if(EXISTS ${_sdplib_csv})
   endforeach()
 endif()
 
-# Fuzzing the readers: a libFuzzer binary built with clang (the readers' sources compiled into
-# it with coverage instrumentation and ASan/UBSan), run for a bounded time by a ctest. Skipped
-# (exit 77) when clang++ or libFuzzer (Debian libfuzzer-14-dev) is missing.
-find_program(QSHAPE_FUZZ_CXX NAMES clang++-14 clang++)
-set(_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/problem_file_fuzzer)
-if(QSHAPE_FUZZ_CXX AND NOT DEFINED QSHAPE_LIBFUZZER_WORKS)
-  set(_probe ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe.cpp)
-  file(WRITE ${_probe} "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }\n")
-  execute_process(COMMAND ${QSHAPE_FUZZ_CXX} -fsanitize=fuzzer ${_probe} -o ${_probe}.bin
-                  RESULT_VARIABLE _probe_result OUTPUT_QUIET ERROR_QUIET)
-  if(_probe_result EQUAL 0)
-    set(QSHAPE_LIBFUZZER_WORKS ON CACHE INTERNAL "clang++ can link libFuzzer")
-  else()
-    set(QSHAPE_LIBFUZZER_WORKS OFF CACHE INTERNAL "clang++ can link libFuzzer")
-  endif()
-endif()
-if(QSHAPE_FUZZ_CXX AND QSHAPE_LIBFUZZER_WORKS)
-  file(GLOB _fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/solver/src/io/*.cpp
-       ${PROJECT_SOURCE_DIR}/solver/src/io/*.hpp)
-  set(_fuzz_cpp ${PROJECT_SOURCE_DIR}/fuzz/problem_file_fuzzer.cpp)
-  list(FILTER _fuzz_sources INCLUDE REGEX "\\.cpp$")
-  add_custom_command(
-    OUTPUT ${_fuzzer}
-    COMMAND ${QSHAPE_FUZZ_CXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
-            -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/solver/include
-            -I${PROJECT_SOURCE_DIR}/solver/src
-            "-I$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
-            ${_fuzz_cpp} ${_fuzz_sources} ${PROJECT_SOURCE_DIR}/solver/src/problem.cpp -o ${_fuzzer}
-    DEPENDS ${_fuzz_cpp} ${_fuzz_sources} ${PROJECT_SOURCE_DIR}/solver/src/problem.cpp
-    COMMENT "Building the problem-file fuzzer with ${QSHAPE_FUZZ_CXX}"
-    COMMAND_EXPAND_LISTS VERBATIM)
-  add_custom_target(solver_io_fuzzer ALL DEPENDS ${_fuzzer})
-  add_dependencies(solver_io_tests solver_io_fuzzer)
-endif()
-add_test(NAME solver_io_fuzz:problem_file_readers
-         COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${_fuzzer} ${PROJECT_SOURCE_DIR}/fuzz/corpus
-                 ${CMAKE_CURRENT_BINARY_DIR}/fuzz_run 20)
-set_tests_properties(solver_io_fuzz:problem_file_readers PROPERTIES SKIP_RETURN_CODE 77
-                     LABELS fuzz TIMEOUT 120)
+# The readers' fuzzer (fuzz:problem_files) is built and registered by fuzz/CMakeLists.txt.

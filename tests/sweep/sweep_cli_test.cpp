@@ -2,7 +2,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -65,11 +69,28 @@ TEST_CASE("sweep command errors name the option or key", "[sweep][cli]") {
   std::ofstream(file) << "base = \"qfilter\"\n[axes]\nbogus = [1]\n";
   const std::string cli = QSHAPE_CLI_PATH;
   const auto err = (dir / "err.txt").string();
-  CHECK(run(cli + " sweep " + file.string() + " --out " + (dir / "o").string() + " 2> " + err) !=
-        0);
+  const int status =
+      run(cli + " sweep " + file.string() + " --out " + (dir / "o").string() + " 2> " + err);
+  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 2));  // bad input
   std::ifstream in(err);
   const std::string text{std::istreambuf_iterator<char>(in), {}};
   CHECK_THAT(text, Catch::Contains("s.toml:3") && Catch::Contains("axes.bogus"));
+  // Sweep files the parser once accepted or crashed on: each is bad input at its line.
+  for (const auto& [sweep, line] : std::vector<std::pair<std::string, int>>{
+           {"name = 3\nbase = \"qfilter\"\n", 1},
+           {"base = \"qfilter\"\n[axes]\nf0_hz = { from = 1.0, to = 1e300, step = 1e-300 }\n", 3},
+           {"base = \"qfilter\"\n\n[axes]\nm = { from = 1, to = 2000, step = 1 }\n"
+            "nk = { from = 1, to = 2000, step = 1 }\n",
+            5}}) {
+    std::ofstream(file) << sweep;
+    const int code =
+        run(cli + " sweep " + file.string() + " --out " + (dir / "o3").string() + " 2> " + err);
+    std::ifstream again(err);
+    const std::string message{std::istreambuf_iterator<char>(again), {}};
+    INFO(sweep << "stderr: " << message);
+    CHECK((WIFEXITED(code) && WEXITSTATUS(code) == 2));
+    CHECK_THAT(message, Catch::Contains(file.string() + ":" + std::to_string(line) + ": "));
+  }
   std::ofstream(file) << "base = \"qfilter\"\n";
   CHECK(run(cli + " sweep " + file.string() + " --out " + (dir / "o2").string() +
             " --shard 4/3 2> " + err) != 0);

@@ -64,6 +64,42 @@ TEST_CASE("sweep file errors name the key and the line", "[sweep]") {
                     Catch::Contains("s.toml:1") && Catch::Contains("base"));
   CHECK_THROWS_WITH(parse("base = \"fake\"\n[parameters]\nx = \n"), Catch::Contains("s.toml:3"));
   CHECK_THROWS_WITH(parse("base = \"fake\"\nextra = 1\n"), Catch::Contains("key 'extra'"));
+  CHECK_THROWS_WITH(parse("name = 3\nbase = \"fake\"\n"),
+                    Catch::Contains("s.toml:1") && Catch::Contains("key 'name'"));
+}
+
+TEST_CASE("huge or overflowing ranges are refused at their line", "[sweep]") {
+  // A step so small that the count overflows any integer.
+  CHECK_THROWS_WITH(
+      parse("base = \"fake\"\n[axes]\nx = { from = 0.0, to = 1e300, step = 1e-300 }\n"),
+      Catch::Contains("s.toml:3") && Catch::Contains("more than 10^6 values"));
+  // A span beyond the largest double: to - from is infinite.
+  CHECK_THROWS_WITH(
+      parse("base = \"fake\"\n[axes]\nx = { from = -1.5e308, to = 1.5e308, count = 3 }\n"),
+      Catch::Contains("s.toml:3") && Catch::Contains("not all finite"));
+  // Two axes of 10^4 values: 10^8 points would be held in memory.
+  CHECK_THROWS_WITH(parse("base = \"fake\"\n[axes]\nn = { from = 1, to = 10000, step = 1 }\n"
+                          "x = { from = 0.0, to = 1.0, count = 10000 }\n"),
+                    Catch::Contains("s.toml:4") && Catch::Contains("more than 10^6 points"));
+}
+
+TEST_CASE("integer ranges are exact up to the int64 limits", "[sweep]") {
+  // Near 2^63 a double cannot hold the values (2^63 - 1 rounds to 2^63); the range is counted in
+  // integers: 9223372036854775805, ...806, ...807.
+  const auto spec = parse(
+      "base = \"fake\"\n[axes]\n"
+      "n = { from = 9223372036854775805, to = 9223372036854775807, step = 1 }\n");
+  REQUIRE(spec.axes[0].values.size() == 3);
+  CHECK(spec.axes[0].values[2].get<long long>() == 9223372036854775807LL);
+  CHECK(spec.axes[0].values[0].get<long long>() == 9223372036854775805LL);
+  const auto wide = parse(
+      "base = \"fake\"\n[axes]\n"
+      "n = { from = -9223372036854775808, to = 9223372036854775807, step = 9223372036854775807 "
+      "}\n");
+  // -2^63, -1, 2^63 - 2: the next one would pass 'to'.
+  REQUIRE(wide.axes[0].values.size() == 3);
+  CHECK(wide.axes[0].values[1].get<long long>() == -1);
+  CHECK(wide.axes[0].values[2].get<long long>() == 9223372036854775806LL);
 }
 
 TEST_CASE("shards split the points deterministically and K/N is checked", "[sweep]") {

@@ -413,7 +413,10 @@ CaseStudyConfig parse_onto(CaseStudyConfig config, std::string_view text, std::s
 }  // namespace
 
 std::string CaseStudyConfig::locate(std::string_view key) const {
-  const auto it = locations.find(std::string(key));
+  auto it = locations.find(std::string(key));
+  // An element of a list ("figure6.vcm_centers_hz[2]") is on the line of its list.
+  if (const auto bracket = key.find('['); it == locations.end() && bracket != key.npos)
+    it = locations.find(std::string(key.substr(0, bracket)));
   if (it == locations.end()) return "key '" + std::string(key) + "'";
   return it->second.source + ":" + std::to_string(it->second.line) + ": key '" + std::string(key) +
          "'";
@@ -493,14 +496,21 @@ void CaseStudyConfig::validate_model_keys() const {
            "not used with plant.model = \"ieej_benchmark\" (the benchmark defines its own "
            "disturbances; see [ieej])");
   const double nyquist = 0.5 * sample_rate_hz;
+  // A default of [ieej] (set in no file) is out of range because of the sample rate.
+  auto fail_below_nyquist = [&](const std::string& key, double high) {
+    if (locations.contains(key)) fail(key, "expected frequencies below Nyquist");
+    fail("plant.sample_rate_hz", "Nyquist (" + std::to_string(nyquist) +
+                                     " Hz) is not above the default " + key + " (up to " +
+                                     std::to_string(high) + " Hz): set " + key + " in [ieej]");
+  };
   if (!(ieej.vcm_search_high_hz < nyquist))
-    fail("ieej.vcm_search_hz", "expected frequencies below Nyquist");
+    fail_below_nyquist("ieej.vcm_search_hz", ieej.vcm_search_high_hz);
   if (!(ieej.pzt_search_high_hz < nyquist))
-    fail("ieej.pzt_search_hz", "expected frequencies below Nyquist");
+    fail_below_nyquist("ieej.pzt_search_hz", ieej.pzt_search_high_hz);
   if (!(ieej.vcm_fit_band_hz < nyquist))
-    fail("ieej.vcm_fit_band_hz", "expected a frequency below Nyquist");
+    fail_below_nyquist("ieej.vcm_fit_band_hz", ieej.vcm_fit_band_hz);
   if (!(ieej.pzt_fit_band_hz < nyquist))
-    fail("ieej.pzt_fit_band_hz", "expected a frequency below Nyquist");
+    fail_below_nyquist("ieej.pzt_fit_band_hz", ieej.pzt_fit_band_hz);
   if (ieej.nominal_case.empty()) fail("ieej.nominal_case", "expected a case name");
 }
 
@@ -509,7 +519,10 @@ std::string_view builtin_paper_toml() {
 }
 
 CaseStudyConfig default_case_study_config() {
-  return parse_onto(CaseStudyConfig{}, builtin_paper_toml(), kBuiltinName, true);
+  // Parsed once: every user config is overlaid on a copy.
+  static const CaseStudyConfig builtin =
+      parse_onto(CaseStudyConfig{}, builtin_paper_toml(), kBuiltinName, true);
+  return builtin;
 }
 
 CaseStudyConfig parse_case_study_config(std::string_view text, std::string_view source_name) {

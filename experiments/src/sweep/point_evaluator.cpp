@@ -7,13 +7,6 @@
 
 namespace qshape::experiments {
 
-ExperimentDescriptor describe_experiment(std::string_view base) {
-  if (base == "qfilter") return qfilter_experiment_descriptor();
-  if (base == "run") return run_experiment_descriptor();
-  throw std::invalid_argument("unknown base experiment '" + std::string(base) +
-                              "' (expected \"qfilter\" or \"run\")");
-}
-
 std::unique_ptr<PointEvaluator> make_point_evaluator(const SweepSpec& spec) {
   if (spec.base == "qfilter") return make_qfilter_evaluator();
   if (spec.base == "run") return make_run_evaluator(spec);

@@ -15,32 +15,6 @@ using filters::MagnitudeConstraint;
 using filters::QFilterDesign;
 using filters::QFilterSpec;
 
-// Parameters of the base, with the paper's defaults (fs 26.4 kHz, VCM DDOB at 1 kHz).
-nlohmann::json default_parameters() {
-  return {{"fs_hz", 26400.0},
-          {"f0_hz", 1000.0},
-          {"bw_hz", 400.0},
-          {"alpha", 0.0},  // > 0 overrides bw_hz
-          {"m", 2},
-          {"nk", 32},
-          {"dc_db", -50.0},
-          {"nyquist_db", -50.0},
-          {"constraints", nlohmann::json::array()},  // extra [[hz, db], ...]
-          {"objective", "k"},                        // "k" or "sensitivity"
-          {"method", "optimal"},                     // "optimal" or "chen-tomizuka"
-          {"grid_points", 2000}};
-}
-
-const std::vector<std::string>& metric_names() {
-  static const std::vector<std::string> names = {
-      "gamma",       "hinf_k",       "hinf_sensitivity_factor",
-      "q_db_dc",     "q_db_nyquist", "constraint_margin_db",
-      "depth_db",    "peak_db",      "peak_hz",
-      "iterations",  "solve_time_s", "q_stable",
-      "verification"};
-  return names;
-}
-
 double number(const nlohmann::json& p, const char* key) {
   const auto& v = p.at(key);
   if (!v.is_number())
@@ -151,14 +125,6 @@ class QFilterEvaluator final : public PointEvaluator {
 };
 
 }  // namespace
-
-ExperimentDescriptor qfilter_experiment_descriptor() {
-  return {"qfilter",
-          default_parameters(),
-          metric_names(),
-          {"gamma", "hinf_sensitivity_factor", "q_db_dc", "q_db_nyquist", "depth_db", "peak_db",
-           "peak_hz", "iterations", "solve_time_s"}};
-}
 
 std::unique_ptr<PointEvaluator> make_qfilter_evaluator() {
   return std::make_unique<QFilterEvaluator>();

@@ -284,10 +284,6 @@ class RunEvaluator final : public PointEvaluator {
 
 }  // namespace
 
-ExperimentDescriptor run_experiment_descriptor() {
-  return {"run", run_default_parameters(), run_metric_names(), run_default_metric_names()};
-}
-
 std::unique_ptr<PointEvaluator> make_run_evaluator(const SweepSpec& spec) {
   return std::make_unique<RunEvaluator>(spec);
 }

@@ -86,56 +86,6 @@ Json null_metrics() {
 
 }  // namespace
 
-const std::vector<std::string>& run_metric_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n = {"stable",
-                                  "stability_verdict",
-                                  "spectral_radius",
-                                  "mu_peak",
-                                  "mu_peak_hz",
-                                  "pes_3sigma_baseline",
-                                  "pes_3sigma_ddob",
-                                  "pes_reduction_ratio",
-                                  "spectrum_outside_ddob",
-                                  "peak_db",
-                                  "peak_hz",
-                                  "s_peak_db_ddob",
-                                  "s_peak_hz_ddob",
-                                  "s_peak_db_baseline",
-                                  "position_3sigma_baseline",
-                                  "position_3sigma_ddob",
-                                  "pzt_max_baseline",
-                                  "pzt_max_ddob",
-                                  "mu_baseline_peak"};
-    for (const char* q : {"q1", "q2"}) {
-      for (const char* m :
-           {"_center_hz", "_depth_db", "_s_ddob_db", "_s_baseline_db", "_status", "_gamma",
-            "_hinf_sensitivity_factor", "_db_dc", "_db_nyquist", "_db_other_center",
-            "_constraint_margin_db", "_iterations", "_solve_time_s"})
-        n.push_back(std::string(q) + m);
-    }
-    return n;
-  }();
-  return names;
-}
-
-const std::vector<std::string>& run_default_metric_names() {
-  static const std::vector<std::string> names = {"stable",
-                                                 "mu_peak",
-                                                 "pes_3sigma_baseline",
-                                                 "pes_3sigma_ddob",
-                                                 "pes_reduction_ratio",
-                                                 "q1_depth_db",
-                                                 "q2_depth_db",
-                                                 "peak_db",
-                                                 "peak_hz",
-                                                 "q1_gamma",
-                                                 "q2_gamma",
-                                                 "q1_iterations",
-                                                 "q2_iterations"};
-  return names;
-}
-
 Json run_metrics(const CaseStudyConfig& config, const CaseStudyComputation& computed) {
   const CaseStudySummary& s = computed.summary;
   const bool simulated = computed.completion == CaseStudyCompletion::simulated;

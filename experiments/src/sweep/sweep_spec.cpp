@@ -50,6 +50,8 @@ bool same_kind(const nlohmann::json& value, const nlohmann::json& reference) {
   return value.type() == reference.type();
 }
 
+constexpr std::size_t kMaxValues = 1000000;  // per axis, and points per sweep
+
 std::vector<nlohmann::json> range_values(const toml::table& range, std::string_view source,
                                          const std::string& key) {
   static const std::set<std::string> allowed = {"from", "to", "step", "count", "scale"};
@@ -80,21 +82,34 @@ std::vector<nlohmann::json> range_values(const toml::table& range, std::string_v
     if (scale == "log") fail(source, st->source(), key + ".step", "a log range takes 'count'");
     if (step <= 0.0) fail(source, st->source(), key + ".step", "must be positive");
     if (to < from) fail(source, range.source(), key, "empty range: 'to' is below 'from'");
-    const auto n = static_cast<long long>(std::floor((to - from) / step * (1 + 1e-12))) + 1;
-    if (n > 1000000) fail(source, st->source(), key + ".step", "more than 10^6 values");
-    for (long long i = 0; i < n; ++i) {
-      const double v = from + static_cast<double>(i) * step;
-      if (integral)
-        values.emplace_back(static_cast<long long>(std::llround(v)));
-      else
-        values.emplace_back(v);
+    if (integral) {
+      // Exact in 64-bit integers: the distance to 'to' in unsigned arithmetic cannot overflow.
+      const long long first = *range.get("from")->value<long long>();
+      const long long end = *range.get("to")->value<long long>();
+      if (end < first) fail(source, range.source(), key, "empty range: 'to' is below 'from'");
+      const auto last = static_cast<unsigned long long>(end);
+      const auto stride = static_cast<unsigned long long>(*st->value<long long>());
+      for (auto v = static_cast<unsigned long long>(first);; v += stride) {
+        if (values.size() == kMaxValues)
+          fail(source, st->source(), key + ".step", "more than 10^6 values");
+        values.emplace_back(static_cast<long long>(v));
+        if (last - v < stride) break;
+      }
+      return values;
     }
+    // Compared as a double first: the count of a huge span overflows any integer.
+    const double n = std::floor((to - from) / step * (1 + 1e-12)) + 1;
+    if (!(n <= static_cast<double>(kMaxValues)))
+      fail(source, st->source(), key + ".step", "more than 10^6 values");
+    for (long long i = 0; i < static_cast<long long>(n); ++i)
+      values.emplace_back(from + static_cast<double>(i) * step);
   } else {
     const auto* c = range.get("count");
     if (!c->is_integer()) fail(source, c->source(), key + ".count", "expected a whole number");
     const auto count = *c->value<long long>();
     if (count < 1) fail(source, c->source(), key + ".count", "empty range: count must be >= 1");
-    if (count > 1000000) fail(source, c->source(), key + ".count", "more than 10^6 values");
+    if (count > static_cast<long long>(kMaxValues))
+      fail(source, c->source(), key + ".count", "more than 10^6 values");
     if (scale == "log" && (from <= 0.0 || to <= 0.0))
       fail(source, range.source(), key, "a log range needs positive 'from' and 'to'");
     for (long long i = 0; i < count; ++i) {
@@ -102,6 +117,10 @@ std::vector<nlohmann::json> range_values(const toml::table& range, std::string_v
       values.emplace_back(scale == "log" ? from * std::pow(to / from, t) : from + t * (to - from));
     }
   }
+  // A span beyond the largest double (to - from, to / from) gives infinite or NaN values.
+  for (const auto& v : values)
+    if (!std::isfinite(v.get<double>()))
+      fail(source, range.source(), key, "the range overflows: its values are not all finite");
   return values;
 }
 
@@ -147,7 +166,11 @@ SweepSpec parse_sweep_spec(std::string_view text, std::string_view source_name,
     fail(source, base_node->source(), "base", e.what());
   }
   spec.parameters = descriptor.default_parameters;
-  spec.name = root["name"].value_or(std::string("sweep"));
+  spec.name = "sweep";
+  if (const auto* n = root.get("name")) {
+    if (!n->is_string()) fail(source, n->source(), "name", "expected a string");
+    spec.name = *n->value<std::string>();
+  }
   if (const auto* c = root.get("combine")) {
     const auto value = c->value<std::string>();
     if (value == "product")
@@ -202,6 +225,17 @@ SweepSpec parse_sweep_spec(std::string_view text, std::string_view source_name,
   // toml++ keeps table keys sorted; the sweep order is the order of the file.
   std::stable_sort(spec.axes.begin(), spec.axes.end(),
                    [](const SweepAxis& a, const SweepAxis& b) { return a.line < b.line; });
+  // Every point is held in memory (expand_points): a product beyond 10^6 points is refused.
+  if (spec.combine == AxisCombination::product) {
+    std::size_t points = 1;
+    for (const auto& axis : spec.axes) {
+      points *= axis.values.size();  // each factor <= 10^6 and the product stays <= 10^6 here
+      if (points > kMaxValues)
+        throw std::invalid_argument(
+            fmt::format("{}:{}: key 'axes.{}': the product of the axes has more than 10^6 points",
+                        source, axis.line, axis.name));
+    }
+  }
   if (spec.combine == AxisCombination::zip) {
     for (const auto& axis : spec.axes) {
       if (axis.values.size() != spec.axes.front().values.size())

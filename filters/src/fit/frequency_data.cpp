@@ -45,7 +45,8 @@ double parse_number(const std::string& field, const std::string& column, const s
     throw std::invalid_argument(where + ": empty value in column '" + column + "'");
   char* end = nullptr;
   const double v = std::strtod(field.c_str(), &end);
-  if (end == field.c_str() || *end != '\0')
+  // The end of the whole field, not the first NUL: "1\0x" is not a number.
+  if (end == field.c_str() || end != field.c_str() + field.size())
     throw std::invalid_argument(where + ": cannot parse '" + field + "' in column '" + column +
                                 "'");
   if (std::isnan(v)) throw std::invalid_argument(where + ": NaN in column '" + column + "'");
@@ -148,6 +149,9 @@ FrequencyResponseData parse_frf_csv(std::istream& in, double sample_time,
       h.emplace_back(x, y);
     } else {
       h.push_back(std::polar(std::pow(10.0, x / 20.0), y * std::numbers::pi / 180.0));
+      if (!std::isfinite(h.back().real()) || !std::isfinite(h.back().imag()))
+        throw std::invalid_argument(where + ": magnitude " + fields[1] +
+                                    " dB overflows (|H| is not finite)");
     }
     data.source_lines.push_back(line_number);
   }

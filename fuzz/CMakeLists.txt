@@ -1,0 +1,110 @@
+# libFuzzer targets for every reader of user input, each run for a bounded time by a ctest
+# (label "fuzz"; bench/run_fuzzers.sh runs them longer). They are built with clang, which the main
+# build does not use: each source is compiled once into an object with coverage instrumentation
+# and ASan/UBSan, and each fuzzer links the objects it needs. Code outside the readers comes from
+# the project's own shared libraries (built by the main compiler, not instrumented).
+#
+# Not built when clang++ or libFuzzer (Debian libfuzzer-14-dev) is missing, nor in a sanitizer
+# build (the fuzzers are sanitizer builds themselves; the asan-ubsan test preset leaves label
+# "fuzz" out): the ctests then exit 77 (skipped).
+find_program(QSHAPE_FUZZ_CXX NAMES clang++-14 clang++)
+if(QSHAPE_FUZZ_CXX AND NOT DEFINED QSHAPE_LIBFUZZER_WORKS)
+  set(_probe ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe.cpp)
+  file(WRITE ${_probe} "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }\n")
+  execute_process(COMMAND ${QSHAPE_FUZZ_CXX} -fsanitize=fuzzer ${_probe} -o ${_probe}.bin
+                  RESULT_VARIABLE _probe_result OUTPUT_QUIET ERROR_QUIET)
+  if(_probe_result EQUAL 0)
+    set(QSHAPE_LIBFUZZER_WORKS ON CACHE INTERNAL "clang++ can link libFuzzer")
+  else()
+    set(QSHAPE_LIBFUZZER_WORKS OFF CACHE INTERNAL "clang++ can link libFuzzer")
+  endif()
+endif()
+set(_fuzz_build OFF)
+if(QSHAPE_FUZZ_CXX AND QSHAPE_LIBFUZZER_WORKS AND NOT QSHAPE_SANITIZE)
+  set(_fuzz_build ON)
+endif()
+
+# One set of flags for every fuzz object, so that a source shared by two fuzzers compiles once.
+# toml++ is compiled in (TOML_HEADER_ONLY) so that its parser is instrumented too, without its
+# internal assertions, as in Debian's libtomlplusplus (built with NDEBUG; one of them fires on
+# input the library then reports as a syntax error). Eigen's assertions stay on.
+set(_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+set(_fuzz_flags -std=c++20 -O1 -g -fno-omit-frame-pointer ${_fuzz_sanitizers} -DTOML_HEADER_ONLY=1
+    "-DTOML_ASSERT(expr)=static_assert(true)"
+    -I${PROJECT_SOURCE_DIR}/solver/include -I${PROJECT_SOURCE_DIR}/solver/src
+    -I${PROJECT_SOURCE_DIR}/filters/include -I${PROJECT_SOURCE_DIR}/experiments/src
+    -I${PROJECT_BINARY_DIR}/experiments/generated
+    "-I$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-I>")
+
+# The object of one source (relative to the project root), built once; its path in `out_var`.
+function(qshape_fuzz_object source out_var)
+  string(MAKE_C_IDENTIFIER ${source} _id)
+  set(_object ${CMAKE_CURRENT_BINARY_DIR}/objects/${_id}.o)
+  get_property(_known GLOBAL PROPERTY QSHAPE_FUZZ_OBJECTS)
+  if(NOT _object IN_LIST _known)
+    set_property(GLOBAL APPEND PROPERTY QSHAPE_FUZZ_OBJECTS ${_object})
+    add_custom_command(
+      OUTPUT ${_object}
+      COMMAND ${QSHAPE_FUZZ_CXX} ${_fuzz_flags} -fsanitize=fuzzer-no-link -MD -MF ${_object}.d -c
+              ${PROJECT_SOURCE_DIR}/${source} -o ${_object}
+      DEPENDS ${PROJECT_SOURCE_DIR}/${source}
+      DEPFILE ${_object}.d
+      COMMENT "Compiling ${source} for the fuzzers"
+      COMMAND_EXPAND_LISTS VERBATIM)
+  endif()
+  set(${out_var} ${_object} PARENT_SCOPE)
+endfunction()
+
+# qshape_add_fuzzer(NAME SOURCES file... [LIBRARIES target...])
+# builds fuzz/NAME_fuzzer.cpp with SOURCES (paths from the project root) into NAME_fuzzer, linked
+# with the files of LIBRARIES (shared libraries of this project, or imported ones such as fmt),
+# and registers the ctest fuzz:NAME: 20 s on a copy of fuzz/corpus/NAME (fuzz/run_fuzzer.sh).
+function(qshape_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  set(_binary ${CMAKE_CURRENT_BINARY_DIR}/${name}_fuzzer)
+  if(_fuzz_build)
+    set(_objects)
+    foreach(_source fuzz/${name}_fuzzer.cpp ${ARG_SOURCES})
+      qshape_fuzz_object(${_source} _object)
+      list(APPEND _objects ${_object})
+    endforeach()
+    set(_libraries)
+    foreach(_library ${ARG_LIBRARIES})
+      list(APPEND _libraries $<TARGET_FILE:${_library}> -Wl,-rpath,$<TARGET_FILE_DIR:${_library}>)
+    endforeach()
+    add_custom_command(
+      OUTPUT ${_binary}
+      COMMAND ${QSHAPE_FUZZ_CXX} -fsanitize=fuzzer ${_fuzz_sanitizers} ${_objects} ${_libraries}
+              -o ${_binary}
+      DEPENDS ${_objects} ${ARG_LIBRARIES}
+      COMMENT "Linking the ${name} fuzzer"
+      COMMAND_EXPAND_LISTS VERBATIM)
+    add_custom_target(${name}_fuzzer ALL DEPENDS ${_binary})
+  endif()
+  add_test(NAME fuzz:${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh ${_binary}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_BINARY_DIR}/${name}_run 20)
+  set_tests_properties(fuzz:${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS fuzz TIMEOUT 120)
+endfunction()
+
+# The SDPA and CBF problem files (`qshape solve`).
+file(GLOB _solver_io_sources CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
+     ${PROJECT_SOURCE_DIR}/solver/src/io/*.cpp)
+qshape_add_fuzzer(problem_files SOURCES ${_solver_io_sources} solver/src/problem.cpp)
+
+# The FRF CSV of `qshape fit` (the rest of qshape_filters from its library).
+qshape_add_fuzzer(frf_csv SOURCES filters/src/fit/frequency_data.cpp LIBRARIES qshape_filters)
+
+if(QSHAPE_BUILD_EXPERIMENTS)
+  # The run configs of `qshape run`.
+  qshape_add_fuzzer(run_config SOURCES experiments/src/config/case_study_config.cpp)
+  # The sweep files of `qshape sweep`, with the real base experiments' descriptors.
+  qshape_add_fuzzer(
+    sweep_file
+    SOURCES experiments/src/sweep/sweep_spec.cpp experiments/src/sweep/sweep_points.cpp
+            experiments/src/sweep/experiment_descriptors.cpp
+            experiments/src/sweep/run_parameters.cpp experiments/src/config/case_study_config.cpp
+    LIBRARIES fmt::fmt)
+  # The |Q| bounds of `qshape qfilter`: --constraint HZ:DB and the hz,db CSV of --constraints.
+  qshape_add_fuzzer(constraints SOURCES experiments/src/commands/constraint_input.cpp)
+endif()
