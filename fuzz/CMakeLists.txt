@@ -28,13 +28,20 @@ endif()
 # toml++ is compiled in (TOML_HEADER_ONLY) so that its parser is instrumented too, without its
 # internal assertions, as in Debian's libtomlplusplus (built with NDEBUG; one of them fires on
 # input the library then reports as a syntax error). Eigen's assertions stay on.
+# sanitizer_ignorelist.txt leaves out a known undefined behaviour of toml++ 3.3 itself.
 set(_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
 set(_fuzz_flags -std=c++20 -O1 -g -fno-omit-frame-pointer ${_fuzz_sanitizers} -DTOML_HEADER_ONLY=1
     "-DTOML_ASSERT(expr)=static_assert(true)"
+    -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_ignorelist.txt
     -I${PROJECT_SOURCE_DIR}/solver/include -I${PROJECT_SOURCE_DIR}/solver/src
     -I${PROJECT_SOURCE_DIR}/filters/include -I${PROJECT_SOURCE_DIR}/experiments/src
-    -I${PROJECT_BINARY_DIR}/experiments/generated
-    "-I$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-I>")
+    -I${PROJECT_BINARY_DIR}/experiments/generated)
+get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+foreach(_dir ${_eigen_includes})
+  list(APPEND _fuzz_flags -I${_dir})
+endforeach()
+
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/objects)
 
 # The object of one source (relative to the project root), built once; its path in `out_var`.
 function(qshape_fuzz_object source out_var)
@@ -47,7 +54,7 @@ function(qshape_fuzz_object source out_var)
       OUTPUT ${_object}
       COMMAND ${QSHAPE_FUZZ_CXX} ${_fuzz_flags} -fsanitize=fuzzer-no-link -MD -MF ${_object}.d -c
               ${PROJECT_SOURCE_DIR}/${source} -o ${_object}
-      DEPENDS ${PROJECT_SOURCE_DIR}/${source}
+      DEPENDS ${PROJECT_SOURCE_DIR}/${source} ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_ignorelist.txt
       DEPFILE ${_object}.d
       COMMENT "Compiling ${source} for the fuzzers"
       COMMAND_EXPAND_LISTS VERBATIM)

@@ -96,5 +96,5 @@ TEST_CASE("qshape fit: a bad FRF file exits 2 naming FILE:LINE", "[cli][fit]") {
                 {"hz,re,im\n10,1,0\n5,1,0\n", 3},
                 {"hz,re,im\n10,1,0\n600,1,0\n", 3},  // above Nyquist (500 Hz)
             },
-            "fit {} --fs 1000 --order 2/2");
+            "fit {} --fs 1000 --order 2/2 --delay 1");
 }
