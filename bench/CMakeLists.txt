@@ -29,3 +29,9 @@ endif()
 if(TARGET iteration_floor_bench)
   target_include_directories(iteration_floor_bench PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 endif()
+# The fit bench reads the random model set of the plants tests with their reader.
+if(TARGET fit_bench)
+  target_include_directories(fit_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/plants)
+  target_compile_definitions(fit_bench PRIVATE
+    QSHAPE_FIT_MODELS="${PROJECT_SOURCE_DIR}/tests/reference/plants/fit_models/fit_models.txt")
+endif()

@@ -140,6 +140,11 @@ int run_fit(const FitArguments& a) {
     j["max_rel_error"] = max_err;
     j["status"] = fit::to_string(status);
     j["initial_max_rel_error"] = r.initial_max_relative_error;
+    j["cost"] = r.final_cost;
+    j["starts"] = r.starts.size();
+    j["starts_at_best"] = r.starts_at_best;
+    j["best_start"] = r.best_start;
+    j["warning"] = r.warning;
     if (rep) {
       j["nmp_max_rel_error_before"] = rep->max_relative_error_before;
       nlohmann::json zs = nlohmann::json::array();
@@ -156,6 +161,8 @@ int run_fit(const FitArguments& a) {
     std::cout << fmt::format(
         "status: {}\nmax relative error over the band: {:.6g} (linear fit: {:.6g})\n",
         fit::to_string(status), max_err, r.initial_max_relative_error);
+    std::cout << fmt::format("cost: {:.6g}, {} of {} starts reached it (best: {})\n", r.final_cost,
+                             r.starts_at_best, r.starts.size(), r.best_start);
     if (rep) {
       std::cout << fmt::format(
           "nmp replacement: {} zero(s), worst error before {:.6g}, after {:.6g}\n",
@@ -167,6 +174,7 @@ int run_fit(const FitArguments& a) {
                                std::abs(row.data), std::abs(row.model), row.relative_error,
                                row.in_band ? "*" : "");
   }
+  if (!r.warning.empty()) std::cerr << "qshape fit: warning: " << r.warning << "\n";
   if (status != fit::FitStatus::converged) {
     std::cerr << "qshape fit: Ceres did not converge (" << fit::to_string(status) << "):\n"
               << report << "\n";

@@ -46,6 +46,15 @@ void FitOptions::validate() const {
   require(max_pole_radius > 0.0 && max_pole_radius <= 1.0, "max_pole_radius must be in (0, 1]");
   require(sk_iterations >= 1, "sk_iterations must be >= 1");
   require(sk_tolerance >= 0.0, "sk_tolerance must be >= 0");
+  require(vector_fitting_iterations >= 0, "vector_fitting_iterations must be >= 0");
+  require(vector_fitting_tolerance >= 0.0, "vector_fitting_tolerance must be >= 0");
+  require(perturbed_starts >= 0 && perturbed_starts <= 1000,
+          "perturbed_starts must be in [0, 1000]");
+  require(
+      std::isfinite(perturbation_scale) && perturbation_scale > 0.0 && perturbation_scale <= 10.0,
+      "perturbation_scale must be in (0, 10]");
+  require(std::isfinite(best_cost_tolerance) && best_cost_tolerance >= 0.0,
+          "best_cost_tolerance must be finite and >= 0");
   require(max_iterations >= 0, "max_iterations must be >= 0");
   require(function_tolerance >= 0.0, "function_tolerance must be >= 0");
   require(gradient_tolerance >= 0.0, "gradient_tolerance must be >= 0");

@@ -4,6 +4,7 @@
 // The model is  P̂(z^-1) = z^-m N(z^-1) / D(z^-1),  N and D in ascending powers of z^-1 with
 // D[0] = 1, deg N = numerator_degree, deg D = denominator_degree.
 #include <complex>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -52,9 +53,28 @@ struct FitOptions {
   Eigen::VectorXd weights;
   // Stability by parameterisation: every fitted pole has |p| < max_pole_radius (in (0, 1]).
   double max_pole_radius = 0.9999;
-  // Linear initial fit: Levy (first pass) then Sanathanan-Koerner re-weighted passes.
-  int sk_iterations = 40;
-  double sk_tolerance = 1e-13;  // stop when the denominator changes less (relative, max norm)
+  // Several starts, each refined by Ceres; the lowest final cost is kept (see FitResult::starts).
+  // Start 1, linear_fit.hpp: Levy (first pass) then Sanathanan-Koerner re-weighted passes, run
+  // until the denominator changes less than sk_tolerance (relative, max norm) or sk_iterations.
+  int sk_iterations = 100;
+  double sk_tolerance = 1e-13;
+  // Start 2, vector_fitting.hpp: vector fitting with pole relocation (z domain) from lightly
+  // damped poles spread over the band; 0 leaves this start out.
+  int vector_fitting_iterations = 30;
+  double vector_fitting_tolerance = 1e-10;  // stop when the poles' polynomial changes less
+  // Then perturbed_starts restarts from the best model so far, its poles moved: the even ones
+  // (1st, 3rd, ...) put one pole pair, in turn, at the frequency of the largest residual with 2 %
+  // damping; the odd ones move every pole at random (angle x exp(perturbation_scale n1),
+  // log(1 - |p|) + 5 perturbation_scale n2, n ~ N(0, 1)) from a generator seeded with `seed` (any
+  // value): the same options give the same fit. The best start is then polished by one more
+  // Ceres run.
+  int perturbed_starts = 8;  // in [0, 1000]
+  double perturbation_scale = 0.1;
+  std::uint64_t seed = 1;
+  // A start "reached the best cost" when its final cost <= best (1 + best_cost_tolerance)
+  // + 1e-20 E0, E0 = 1/2 sum c_k^2 |H_k|^2 the cost of the zero model (so that exact data, fitted
+  // to rounding by several starts, counts them all).
+  double best_cost_tolerance = 1e-4;
   // Ceres Levenberg-Marquardt refinement.
   // Ceres stops on a relative cost change below function_tolerance, a step below
   // parameter_tolerance (relative) or a gradient below gradient_tolerance (max norm).
@@ -83,6 +103,15 @@ struct DelayCandidate {
   FitStatus status = FitStatus::converged;
 };
 
+// One refined start of the fit.
+struct FitStart {
+  std::string origin;         // "sanathanan-koerner", "vector-fitting", "relocated 1",
+                              // "perturbed 2", ..., "given"
+  double initial_cost = 0.0;  // 1/2 sum of squared weighted residuals at the start (stable poles)
+  double final_cost = 0.0;    // after Ceres
+  FitStatus status = FitStatus::failed;
+};
+
 struct FitResult {
   Polynomial numerator;    // N, ascending powers of z^-1
   Polynomial denominator;  // D, D[0] = 1
@@ -100,6 +129,15 @@ struct FitResult {
   std::string ceres_brief_report;
   std::string ceres_full_report;           // only with FitOptions::full_report
   std::vector<DelayCandidate> candidates;  // one per tried delay (search), else one
+
+  // How the optimum was found (for the kept delay): every refined start, how many ended within
+  // best_cost_tolerance of the best final cost, the origin of the kept one, and a warning (empty
+  // when at least two starts agree) when a single start found the best cost, i.e. the optimum
+  // was not confirmed by a second start.
+  std::vector<FitStart> starts;
+  int starts_at_best = 0;
+  std::string best_start;
+  std::string warning;
 
   // z^-m N / D.
   TransferFunction model() const;
