@@ -1,11 +1,18 @@
 #!/bin/sh
 # Runs the problem-file fuzzer for a bounded time on a copy of the seed corpus.
 # Usage: run_fuzzer.sh FUZZER_BINARY SEED_CORPUS_DIR WORK_DIR SECONDS
-# Exit 77 (ctest SKIP_RETURN_CODE) when the fuzzer was not built (no clang++/libFuzzer).
+# Exit 77 (ctest SKIP_RETURN_CODE) when the fuzzer was not built (no clang++/libFuzzer); with
+# CI=true that is a failure instead (tests/support/skip.hpp).
 set -eu
 fuzzer=$1 seeds=$2 work=$3 seconds=$4
 if [ ! -x "$fuzzer" ]; then
-  echo "skipped: $fuzzer not built (needs clang++ and libFuzzer, Debian libfuzzer-14-dev)"
+  why="$fuzzer not built (needs clang++ and libFuzzer, Debian libfuzzer-14-dev)"
+  if [ "${CI:-}" = true ]; then
+    echo "missing reference: $why (CI=true: a check that cannot run fails the run)"
+    exit 1
+  fi
+  echo "skipped: $why"
+  if [ -n "${QSHAPE_SKIP_LOG:-}" ]; then printf "problem-file fuzzer\t%s\n" "$why" >> "$QSHAPE_SKIP_LOG"; fi
   exit 77
 fi
 rm -rf "$work"

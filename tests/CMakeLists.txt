@@ -1,13 +1,19 @@
 # Catch2 v2 suites, one executable per area, each test case registered with ctest.
 include(Catch)
 
-add_library(qshape_catch_main STATIC support/catch_main.cpp)
+add_library(qshape_catch_main STATIC support/catch_main.cpp support/skip.cpp)
 target_link_libraries(qshape_catch_main PUBLIC Catch2::Catch2)
 target_include_directories(qshape_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(qshape_catch_main PUBLIC
   QSHAPE_SHARED_DIR="${QSHAPE_SHARED_DIR}"
   QSHAPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   QSHAPE_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+
+# Checks that could not run (tests/support/skip.hpp) are listed in this file, one line each;
+# scripts/run-tests.sh empties it before ctest and prints the summary after. A test process whose
+# test cases were all skipped exits with 77, which ctest reports as "Skipped".
+set(QSHAPE_SKIP_LOG_FILE ${PROJECT_BINARY_DIR}/skipped_checks.log)
+set(QSHAPE_SKIP_PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "QSHAPE_SKIP_LOG=${QSHAPE_SKIP_LOG_FILE}")
 
 # qshape_add_test_suite(NAME LIBS lib... [SOURCES file...] [EXCLUDE file...] [LABELS label...])
 # builds SOURCES, or every .cpp in the calling directory but EXCLUDE, into one Catch2 executable
@@ -25,9 +31,9 @@ function(qshape_add_test_suite name)
   add_executable(${name} ${_sources})
   target_link_libraries(${name} PRIVATE qshape_catch_main ${ARG_LIBS})
   qshape_set_warnings(${name})
-  set(_properties)
+  set(_properties PROPERTIES ${QSHAPE_SKIP_PROPERTIES})
   if(ARG_LABELS)
-    set(_properties PROPERTIES LABELS "${ARG_LABELS}")
+    list(APPEND _properties LABELS "${ARG_LABELS}")
   endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}:" DISCOVERY_TIMEOUT 120 ${_properties})
 endfunction()

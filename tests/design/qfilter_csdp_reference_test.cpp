@@ -58,19 +58,13 @@ void check_rows_with_csdp(const std::filesystem::path& csv, int min_nk, int max_
 TEST_CASE("reference.csv rows with nk <= 32 via CSDP on the SDPA export",
           "[qfilter][csdp][reference]") {
   QSHAPE_REQUIRE_SHARED(csv, "qfilter/reference.csv");
-  if (!qshape::testing::find_csdp()) {
-    WARN("skipped: csdp not installed");
-    return;
-  }
+  if (!qshape::testing::require_csdp()) return;
   check_rows_with_csdp(csv, 0, 32);
 }
 
 TEST_CASE("reference.csv rows with nk > 32 via CSDP (minutes)",
           "[.slow][qfilter][csdp][reference]") {
   QSHAPE_REQUIRE_SHARED(csv, "qfilter/reference.csv");
-  if (!qshape::testing::find_csdp()) {
-    WARN("skipped: csdp not installed");
-    return;
-  }
+  if (!qshape::testing::require_csdp()) return;
   check_rows_with_csdp(csv, 33, 1000000);
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "qshape/solver/io/sdpa_format.hpp"
+#include "skip.hpp"
 
 namespace qshape::testing {
 namespace {
@@ -35,6 +36,12 @@ std::optional<std::filesystem::path> find_csdp() {
   for (const char* p : {"/usr/bin/csdp", "/usr/local/bin/csdp"})
     if (std::filesystem::exists(p)) return std::filesystem::path(p);
   return std::nullopt;
+}
+
+bool require_csdp() {
+  if (find_csdp()) return true;
+  skip_check("csdp not installed (CSDP 6.2, Debian package coinor-csdp)");
+  return false;
 }
 
 CsdpResult run_csdp(const solver::ConicProblem& problem) {

@@ -1,6 +1,6 @@
 #pragma once
 // Test support: solve a conic problem with the external CSDP binary on its SDPA export, as an
-// independent solver. Tests skip (WARN and return) when /usr/bin/csdp is absent.
+// independent solver. Tests call require_csdp() first and return when it is false (skip.hpp).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -22,6 +22,9 @@ struct CsdpResult {
 
 // The csdp executable, when installed.
 std::optional<std::filesystem::path> find_csdp();
+
+// find_csdp(), or skip_check naming the missing csdp (a failure under CI=true).
+bool require_csdp();
 
 // Writes `problem` (which must have an SDPA form) with qshape::solver::io::write_sdpa_file into a
 // fresh temporary directory, runs csdp on it (single thread) and reads the solution vector.

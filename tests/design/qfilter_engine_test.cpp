@@ -84,10 +84,7 @@ TEST_CASE("reference.csv rows with nk > 32 by the engine (minutes)",
 
 TEST_CASE("5 random configurations: engine gamma agrees with CSDP on the SDPA export",
           "[qfilter][engine][csdp]") {
-  if (!qshape::testing::find_csdp()) {
-    WARN("skipped: csdp not installed");
-    return;
-  }
+  if (!qshape::testing::require_csdp()) return;
   std::mt19937 rng(2012);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int compared = 0;

@@ -1,14 +1,21 @@
-// The memory guard of the optimal Q-filter design (qfilter_memory.hpp): the estimate's sizes
-// against the problems the builders make, and designs above the limit refused before anything
-// is allocated.
+// The memory guard of the optimal Q-filter design (qfilter_memory.hpp): the estimate against the
+// peak resident memory of real designs (the `qshape qfilter` binary run as a child process, its
+// peak RSS from wait4's rusage), and designs above the limit refused before anything is allocated.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
 #include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/qdesign/qfilter_memory.hpp"
-#include "qshape/filters/qdesign/qfilter_problem.hpp"
-#include "qshape/filters/qdesign/qfilter_reduced_problem.hpp"
+#include "skip.hpp"
 
 using namespace qshape::filters;
 
@@ -24,34 +31,90 @@ QFilterSolveOptions with_formulation(QFilterFormulation formulation) {
   return options;
 }
 
+// The estimate may be at most this many times the measured growth: it counts the buffers the
+// solve can hold at once (qfilter_memory.hpp), and the measured peak is some 3/4 of that.
+constexpr double kLoosestFactor = 2.0;
+
+// `qshape qfilter` on the design of paper(nk) (the same spec: fs 26400, f0 1000, bw 400, m 2).
+std::vector<std::string> qfilter_arguments(int nk, const std::string& backend) {
+  return {QSHAPE_CLI_BINARY,
+          "qfilter",
+          "--fs",
+          "26400",
+          "--f0",
+          "1000",
+          "--bw",
+          "400",
+          "--m",
+          "2",
+          "--nk",
+          std::to_string(nk),
+          "--backend",
+          backend,
+          "--json"};
+}
+
+// Runs the command with its output to /dev/null and returns its peak resident set (KiB), from
+// the rusage of wait4; the command must exit with 0.
+double peak_rss_kib(const std::vector<std::string>& arguments) {
+  std::vector<char*> argv;
+  for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  REQUIRE(spawned == 0);
+  int status = 0;
+  struct rusage usage {};
+  REQUIRE(wait4(pid, &status, 0, &usage) == pid);
+  INFO(arguments[0] << " " << arguments[1] << " ... --nk " << arguments[11]);
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 0);
+  return static_cast<double>(usage.ru_maxrss);  // Linux: KiB
+}
+
 }  // namespace
 
-TEST_CASE("memory estimate: the sizes it counts are those of the built problems",
+TEST_CASE("memory estimate: an upper bound of the measured peak memory, within a factor",
           "[qfilter][memory]") {
-  for (const QFilterObjective objective :
-       {QFilterObjective::k_hinf, QFilterObjective::sensitivity_hinf}) {
-    for (const int nk : {4, 12, 24}) {
-      QFilterSpec spec = paper(nk);
-      spec.objective = objective;
-      INFO("nk " << nk << ", objective " << static_cast<int>(objective));
-      const QFilterReducedProblem reduced = build_qfilter_reduced_problem(spec);
-      const double n = static_cast<double>(reduced.layout.order);  // PSD block of the reduced form
-      const double p = static_cast<double>(spec.constraints.size());
-      // Structured route: 8 (64 n^2 + 12 p n + 9 p^2) bytes with n from the built problem.
-      CHECK(estimated_design_bytes(spec, QFilterSolveOptions{}) ==
-            Approx(8.0 * (64.0 * n * n + 12.0 * p * n + 9.0 * p * p)).epsilon(1e-12));
-      // Generic routes: 8 (4 v^2 + 64 n^2) with v the built problem's variables.
-      const double v_reduced = static_cast<double>(reduced.problem.num_variables());
-      QFilterSolveOptions dense_reduced = with_formulation(QFilterFormulation::reduced);
-      dense_reduced.solver.backend = qshape::solver::BackendKind::dense;
-      CHECK(estimated_design_bytes(spec, dense_reduced) ==
-            Approx(8.0 * (4.0 * v_reduced * v_reduced + 64.0 * n * n)).epsilon(1e-12));
-      if (objective == QFilterObjective::k_hinf) {
-        // P in S^{n_k}, the n_k + 1 taps and gamma: the variables of the P form (18).
-        const double v_p = static_cast<double>(build_qfilter_problem(spec).problem.num_variables());
-        CHECK(estimated_design_bytes(spec, with_formulation(QFilterFormulation::p_form)) ==
-              Approx(8.0 * (4.0 * v_p * v_p + 64.0 * n * n)).epsilon(1e-12));
-      }
+#ifdef __SANITIZE_ADDRESS__
+  // AddressSanitizer's shadow memory, redzones and quarantine are not the design's memory.
+  return qshape::testing::skip_check("peak memory is not measured under AddressSanitizer",
+                                     qshape::testing::SkipKind::not_applicable);
+#endif
+  // The growth of the peak resident memory of `qshape qfilter` over the same design at n_k 4
+  // (the process's own code, libraries and small buffers), per route.
+  struct Route {
+    const char* name;
+    const char* backend;  // --backend of the command line
+    QFilterSolveOptions options;
+    std::vector<int> nks;
+  };
+  const std::vector<Route> routes = {
+      {"structured (reduced form, diagonal_sum)",
+       "structured",
+       with_formulation(QFilterFormulation::reduced),
+       {128, 256}},
+      {"generic (P form)", "generic", with_formulation(QFilterFormulation::p_form), {24, 40}},
+  };
+  for (const Route& route : routes) {
+    const double baseline_kib = peak_rss_kib(qfilter_arguments(4, route.backend));
+    for (const int nk : route.nks) {
+      const double peak_kib = peak_rss_kib(qfilter_arguments(nk, route.backend));
+      const double measured = (peak_kib - baseline_kib) * 1024.0;
+      const double estimate = estimated_design_bytes(paper(nk), route.options);
+      std::printf(
+          "qfilter memory %s n_k %d: measured growth %.1f MiB, estimate %.1f MiB "
+          "(ratio %.2f)\n",
+          route.name, nk, measured / 1048576.0, estimate / 1048576.0, estimate / measured);
+      INFO(route.name << " n_k " << nk << ": measured " << measured << " B, estimate " << estimate
+                      << " B");
+      CHECK(estimate >= measured);
+      CHECK(estimate <= kLoosestFactor * measured);
     }
   }
 }

@@ -1,14 +1,17 @@
 // 20 seeded random configurations of the paper's problem (k_hinf): the reduced form on its
-// default backend against the P form of (18) on the generic engine, gamma to 1e-7 relative and
-// the same feasibility verdict; five of them carry 64 frequency constraints.
-#include <chrono>
+// default backend against the external CSDP binary on the reduced form's SDPA export (its conic
+// dual), gamma to the accuracy both solvers stop at and the same feasibility verdict; five of them
+// carry 64 frequency constraints.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
 
 #include <catch2/catch.hpp>
 
+#include "qfilter_csdp_support.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
+#include "qshape/filters/qdesign/qfilter_reduced_problem.hpp"
 
 using namespace qshape::filters;
 
@@ -48,13 +51,12 @@ RandomCase random_case(std::mt19937& rng, int trial) {
 
 }  // namespace
 
-TEST_CASE("20 random configurations: reduced form and P form agree to 1e-7",
-          "[qfilter][reduced][random]") {
+TEST_CASE("20 random configurations: the reduced form agrees with CSDP on its SDPA export",
+          "[qfilter][reduced][random][csdp]") {
+  if (!qshape::testing::require_csdp()) return;
   std::mt19937 rng(20120917);
-  QFilterSolveOptions generic;
-  generic.formulation = QFilterFormulation::p_form;  // generic engine (select_backend)
   int optimal = 0, infeasible = 0, with_64 = 0;
-  double worst = 0.0, time_reduced = 0.0, time_p = 0.0;
+  double worst = 0.0;
   for (int trial = 0; trial < 20; ++trial) {
     const RandomCase c = random_case(rng, trial);
     const QFilterSpec& spec = c.spec;
@@ -62,51 +64,43 @@ TEST_CASE("20 random configurations: reduced form and P form agree to 1e-7",
                   << spec.delay << " nk " << spec.fir_order << " constraints "
                   << spec.constraints.size());
     const QFilterDesign reduced = design_optimal_qfilter(spec);
-    const QFilterDesign full = design_optimal_qfilter(spec, generic);
-    INFO(reduced.message << " / " << full.message);
-    time_reduced += reduced.solve_time_s;
-    time_p += full.solve_time_s;
+    // CSDP solves the conic dual of the reduced form (optimal value -gamma); its own primal is
+    // our reduced problem, so CSDP's "primal infeasible" (return code 1) is our infeasible spec.
+    const QFilterReducedSdpaDual dual =
+        build_qfilter_reduced_sdpa_dual(build_qfilter_reduced_problem(spec));
+    const qshape::testing::CsdpResult csdp = qshape::testing::run_csdp(dual.problem);
+    INFO(reduced.message << " / csdp return code " << csdp.return_code << "\n" << csdp.log);
     if (spec.constraints.size() == 64) ++with_64;
-    if (full.status == QFilterStatus::infeasible) {
+    if (csdp.return_code == 1) {
       CHECK(reduced.status == QFilterStatus::infeasible);
       ++infeasible;
       std::printf("qfilter random %2d (m=%d nk=%2d p=%2zu): both infeasible\n", trial, spec.delay,
                   spec.fir_order, spec.constraints.size());
       continue;
     }
-    CHECK(full.status == QFilterStatus::optimal);
-    CHECK(reduced.status == QFilterStatus::optimal);
-    if (!has_design(full.status)) {
-      std::printf("qfilter random %2d (m=%d nk=%2d p=%2zu): P form status %s, reduced %s\n", trial,
-                  spec.delay, spec.fir_order, spec.constraints.size(),
-                  std::string(to_string(full.status)).c_str(),
-                  std::string(to_string(reduced.status)).c_str());
-      continue;
-    }
-    if (!has_design(reduced.status)) {
-      std::printf("qfilter random %2d (m=%d nk=%2d p=%2zu): reduced status %s (%s)\n", trial,
-                  spec.delay, spec.fir_order, spec.constraints.size(),
-                  std::string(to_string(reduced.status)).c_str(), reduced.solver_backend.c_str());
-      continue;
-    }
-    const double rel = std::abs(reduced.gamma - full.gamma) / full.gamma;
+    // Return code 0: CSDP's default tolerances met (relative gap and infeasibilities 1e-8).
+    REQUIRE(csdp.return_code == 0);
+    REQUIRE(csdp.outcome == qshape::testing::CsdpOutcome::solved);
+    REQUIRE(reduced.status == QFilterStatus::optimal);
+    const double gamma_csdp = dual.gamma(csdp.x);
+    const double rel = std::abs(reduced.gamma - gamma_csdp) / gamma_csdp;
     worst = std::max(worst, rel);
     std::printf(
-        "qfilter random %2d (m=%d nk=%2d p=%2zu): gamma reduced %.10f P %.10f rel %.2e, "
-        "%.3f s (%s) vs %.3f s (%s)\n",
-        trial, spec.delay, spec.fir_order, spec.constraints.size(), reduced.gamma, full.gamma, rel,
-        reduced.solve_time_s, reduced.solver_backend.c_str(), full.solve_time_s,
-        full.solver_backend.c_str());
-    CHECK(rel <= 1e-7);
+        "qfilter random %2d (m=%d nk=%2d p=%2zu): gamma qshape %.10f CSDP %.10f rel %.2e (%s)\n",
+        trial, spec.delay, spec.fir_order, spec.constraints.size(), reduced.gamma, gamma_csdp, rel,
+        reduced.solver_backend.c_str());
+    // Both stop at a relative gap of 1e-8 (CSDP's objtol, qshape's gap_rel): each gamma is within
+    // about 1e-8 (1 + 2 gamma) of the optimum, so the two agree to the sum of the two.
+    CHECK(std::abs(reduced.gamma - gamma_csdp) <= 2e-8 * (1.0 + 2.0 * gamma_csdp));
     CHECK(reduced.solver_backend == "diagonal_sum");
     CHECK(reduced.verification.lmi_check == CheckOutcome::passed);
     CHECK(reduced.verification.overall() == CheckOutcome::passed);
     ++optimal;
   }
   std::printf(
-      "qfilter random: %d optimal, %d infeasible, %d with 64 constraints, worst rel %.2e, "
-      "solve time reduced %.2f s, P form %.2f s\n",
-      optimal, infeasible, with_64, worst, time_reduced, time_p);
+      "qfilter random vs CSDP: %d optimal, %d infeasible, %d with 64 constraints, worst "
+      "rel %.2e\n",
+      optimal, infeasible, with_64, worst);
   CHECK(optimal >= 15);
   CHECK(with_64 == 5);
 }

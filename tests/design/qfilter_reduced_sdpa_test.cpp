@@ -59,10 +59,7 @@ TEST_CASE("reduced SDPA dual: shape, header sign and qshape's engine give -gamma
 
 TEST_CASE("5 random configurations: CSDP on the reduced SDPA dual gives -gamma",
           "[qfilter][reduced][sdpa][csdp]") {
-  if (!qshape::testing::find_csdp()) {
-    WARN("skipped: csdp not installed");
-    return;
-  }
+  if (!qshape::testing::require_csdp()) return;
   std::mt19937 rng(1905);
   int compared = 0;
   for (int trial = 0; trial < 5; ++trial) {

@@ -4,6 +4,7 @@
 // change, with nothing written.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -49,6 +50,27 @@ std::string shortened_text() {
   t = with_value(t, "output", "time_trace_samples", "1000");
   return t;
 }
+
+// The table of the reproduction report (papers/dscc2012-ddob/README.md, "The IEEJ benchmark
+// case", "The nine cases"), from the full 1.1 s run of the shipped config.
+struct ReportedCase {
+  const char* name;
+  double pes_baseline, pes_ddob, ratio;  // 3 sigma PES [nm] and baseline / DDOB
+  double yc_baseline, yc_ddob;           // 3 sigma y_c [nm]
+  double radius;                         // r of the loop with DDOBs (hidden_modes_unstable)
+  double mu, mu_khz, mu_baseline;        // mu peak, where, and the baseline's
+};
+const ReportedCase kReported[] = {
+    {"LT", 8.22, 6.66, 1.235, 7.12, 5.88, 0.9938, 1.34, 15.4, 1.37},
+    {"RT", 7.82, 6.76, 1.158, 6.94, 6.06, 0.9938, 2.53, 5.3, 2.45},
+    {"HT", 8.19, 7.14, 1.147, 7.42, 6.53, 0.9938, 5.01, 5.1, 4.82},
+    {"LT+5", 8.06, 6.48, 1.245, 6.94, 5.70, 0.9937, 1.34, 15.4, 1.38},
+    {"RT+5", 7.64, 6.55, 1.167, 6.75, 5.85, 0.9937, 2.54, 5.3, 2.47},
+    {"HT+5", 7.99, 6.92, 1.155, 7.20, 6.30, 0.9937, 5.06, 5.1, 4.86},
+    {"LT-5", 8.39, 6.87, 1.222, 7.31, 6.09, 0.9938, 1.34, 15.4, 1.40},
+    {"RT-5", 8.03, 7.00, 1.147, 7.16, 6.30, 0.9938, 2.54, 5.3, 2.47},
+    {"HT-5", 8.42, 7.40, 1.138, 7.66, 6.79, 0.9938, 5.03, 5.1, 4.83},
+};
 
 int line_of(const std::string& text, const std::string& needle) {
   const std::size_t at = text.find(needle);
@@ -98,6 +120,14 @@ TEST_CASE("the shortened IEEJ case gives a 9-case table of finite numbers", "[ie
   REQUIRE(s.cases.size() == 9);
   for (const qe::IeejCaseRow& r : s.cases) {
     INFO("case " << r.name);
+    std::printf(
+        "ieej %-5s PES %.3f -> %.3f (ratio %.4f) y_c %.3f -> %.3f pzt %.2f -> %.2f r %.5f "
+        "(baseline %.5f) mu %.3f at %.0f Hz (baseline %.3f)\n",
+        r.name.c_str(), r.pes_3sigma_baseline_nm, r.pes_3sigma_ddob_nm, r.pes_ratio,
+        r.position_3sigma_baseline_nm, r.position_3sigma_ddob_nm, r.pzt_max_baseline_nm,
+        r.pzt_max_ddob_nm, r.ddob_poles.spectral_radius_without_copies,
+        r.baseline_poles.spectral_radius_without_copies, r.mu_peak, r.mu_peak_hz,
+        r.mu_baseline_peak);
     CHECK(r.simulated);
     CHECK(std::isfinite(r.pes_3sigma_baseline_nm));
     CHECK(std::isfinite(r.pes_3sigma_ddob_nm));
@@ -109,6 +139,12 @@ TEST_CASE("the shortened IEEJ case gives a 9-case table of finite numbers", "[ie
     CHECK(r.pes_3sigma_ddob_nm > 0.0);
     CHECK(r.baseline_poles.verdict == qshape::filters::NominalStabilityVerdict::stable);
   }
+  std::printf(
+      "ieej design: m1 %d m2 %d P1 err %.5g P2 err %.5g bands %.2f %.2f Hz, gamma %.8g "
+      "%.8g, status %s %s, theorem 1 %s r %.5f\n",
+      s.m1, s.m2, s.p1_hat_max_relative_error, s.p2_hat_max_relative_error, s.band1.center_hz,
+      s.band2.center_hz, s.q1.gamma, s.q2.gamma, s.q1.status.c_str(), s.q2.status.c_str(),
+      s.theorem1_verdict.c_str(), s.theorem1_spectral_radius);
   // The bands lie at the baseline PES peaks, inside their search ranges.
   CHECK(s.band1.automatic);
   CHECK(s.band1.center_hz >= config.ieej.vcm_search_low_hz);

@@ -11,6 +11,7 @@
 #include "dense/positive_definite.hpp"
 #include "dense/symmetric_eigen.hpp"
 #include "qshape/solver/dense_kernels.hpp"
+#include "skip.hpp"
 
 namespace qs = qshape::solver;
 namespace qd = qshape::solver::detail;
@@ -68,10 +69,10 @@ TEST_CASE("The eigensolvers read the lower triangle and report non-finite input"
 TEST_CASE("BLAS products from concurrent threads equal the single-threaded ones") {
   const qs::BlasInfo info = qs::blas_info();
   INFO(info.name);
-  if (!info.concurrent_calls_safe) {
-    WARN("skipped: " << info.name << " is not safe for concurrent calls (sweeps run 1 job)");
-    return;
-  }
+  if (!info.concurrent_calls_safe)
+    return qshape::testing::skip_check(
+        info.name + " is not safe for concurrent calls (sweeps run 1 job)",
+        qshape::testing::SkipKind::not_applicable);
   // Orders around OpenBLAS's small-matrix path and its blocked one.
   const std::vector<Eigen::Index> orders{35, 130};
   for (const Eigen::Index n : orders) {

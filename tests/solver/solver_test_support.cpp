@@ -114,8 +114,7 @@ CertificateCheck check_dual_infeasibility(const ConicProblem& P, const SolveResu
   return c;
 }
 
-GeneratedProblem generate_problem(const std::vector<ConeSpec>& cones, Index n, Index p,
-                                  std::mt19937& rng, double density) {
+GeneratedProblem planted_cone_pair(const std::vector<ConeSpec>& cones, std::mt19937& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   auto random_vector = [&](Index size) {
@@ -169,6 +168,31 @@ GeneratedProblem generate_problem(const std::vector<ConeSpec>& cones, Index n, I
     }
     offset += cone.size();
   }
+  g.problem.cones = cones;
+  return g;
+}
+
+void plant_optimum(GeneratedProblem& g, const SparseMatrix& A, const SparseMatrix& G,
+                   std::mt19937& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  g.x = Vector::NullaryExpr(A.cols(), [&]() { return normal(rng); });
+  g.y = Vector::NullaryExpr(A.rows(), [&]() { return normal(rng); });
+  ConicProblem& P = g.problem;
+  P.A = A;
+  P.G = G;
+  P.b = A * g.x;
+  P.h = g.s + G * g.x;
+  P.c = -(A.transpose() * g.y) - G.transpose() * g.z;
+  P.name = "generated";
+  g.optimal_value = P.c.dot(g.x);
+}
+
+GeneratedProblem generate_problem(const std::vector<ConeSpec>& cones, Index n, Index p,
+                                  std::mt19937& rng, double density) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  GeneratedProblem g = planted_cone_pair(cones, rng);
+  const Index m = g.s.size();
   auto random_sparse = [&](Index rows, Index cols) {
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(rows, cols);
     for (Index i = 0; i < rows; ++i)
@@ -181,17 +205,7 @@ GeneratedProblem generate_problem(const std::vector<ConeSpec>& cones, Index n, I
   };
   const Eigen::MatrixXd A = random_sparse(p, n);
   const Eigen::MatrixXd G = random_sparse(m, n);
-  g.x = random_vector(n);
-  g.y = random_vector(p);
-  ConicProblem& P = g.problem;
-  P.A = sparse(A);
-  P.G = sparse(G);
-  P.b = A * g.x;
-  P.h = g.s + G * g.x;
-  P.c = -A.transpose() * g.y - G.transpose() * g.z;
-  P.cones = cones;
-  P.name = "generated";
-  g.optimal_value = P.c.dot(g.x);
+  plant_optimum(g, sparse(A), sparse(G), rng);
   return g;
 }
 

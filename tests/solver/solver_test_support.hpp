@@ -61,4 +61,11 @@ struct GeneratedProblem {
 GeneratedProblem generate_problem(const std::vector<ConeSpec>& cones, Index n, Index p,
                                   std::mt19937& rng, double density = 0.5);
 
+// The two halves of generate_problem, for problems of a given structure: the complementary pair
+// (s, z) in the cones (problem.cones set, nothing else), then, with the caller's A and G, random
+// x and y and b = A x, h = s + G x, c = -A'y - G'z (optimal_value = c'x).
+GeneratedProblem planted_cone_pair(const std::vector<ConeSpec>& cones, std::mt19937& rng);
+void plant_optimum(GeneratedProblem& g, const SparseMatrix& A, const SparseMatrix& G,
+                   std::mt19937& rng);
+
 }  // namespace qshape::solver::testing

@@ -15,7 +15,7 @@ if(EXISTS ${_sdplib_csv})
     list(GET _fields 0 _problem)
     add_test(NAME sdplib:${_problem} COMMAND solver_io_tests "[.sdplib]")
     set_tests_properties(sdplib:${_problem} PROPERTIES LABELS "sdplib;slow" TIMEOUT 900
-                         ENVIRONMENT "QSHAPE_SDPLIB_PROBLEM=${_problem}")
+                         ENVIRONMENT "QSHAPE_SDPLIB_PROBLEM=${_problem}" SKIP_RETURN_CODE 77)
   endforeach()
 endif()
 
@@ -58,3 +58,9 @@ add_test(NAME solver_io_fuzz:problem_file_readers
                  ${CMAKE_CURRENT_BINARY_DIR}/fuzz_run 20)
 set_tests_properties(solver_io_fuzz:problem_file_readers PROPERTIES SKIP_RETURN_CODE 77
                      LABELS fuzz TIMEOUT 120)
+
+# Every test added above with add_test (the SDPLIB rows, the fuzzer run) writes its skipped checks
+# to the summary as well (the discovered ones get this from qshape_add_test_suite).
+get_directory_property(_solver_io_tests TESTS)
+set_property(TEST ${_solver_io_tests} APPEND PROPERTY ENVIRONMENT
+             "QSHAPE_SKIP_LOG=${QSHAPE_SKIP_LOG_FILE}")

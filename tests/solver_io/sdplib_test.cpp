@@ -1,7 +1,9 @@
-// SDPLIB acceptance (issue 3): every problem of ../shared/sdplib ends with the status of
-// optimal.csv in SDPA's convention, the solved ones within the row's tolerance_rel of the
-// published optimum with DIMACS errors <= 1e-7 (or "almost", with the reason printed), and the
-// infeasible ones with a certificate verified here independently of the engine. For every solved
+// SDPLIB acceptance: every problem of ../shared/sdplib ends with the status of optimal.csv in
+// SDPA's convention, at least as good as the floor of its row in
+// tests/reference/solver_io/sdplib_expected_status.csv (next to CSDP 6.2's verdict on the same
+// file), the solved ones within the row's tolerance_rel of the published optimum with DIMACS
+// errors <= 1e-7 when optimal, and the infeasible ones with a certificate verified here
+// independently of the engine. For every solved
 // row, F(x) = h - G x is checked for cone membership by eigenvalues computed here; a row below the
 // published window passes only with a strictly feasible x (which proves the reference wrong).
 // One ctest per problem (tests/solver_io/CMakeLists.txt sets QSHAPE_SDPLIB_PROBLEM and runs the
@@ -11,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -50,6 +53,44 @@ std::vector<SdplibRow> read_optimal_csv(const std::filesystem::path& path) {
     rows.push_back(row);
   }
   return rows;
+}
+
+// problem -> expected_qshape_status of sdplib_expected_status.csv ('#' lines are its header).
+std::map<std::string, std::string> read_expected_status() {
+  const auto path = qshape::testing::reference_dir() / "solver_io" / "sdplib_expected_status.csv";
+  std::ifstream in(path);
+  REQUIRE(in.good());
+  std::map<std::string, std::string> expected;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line.rfind("problem,", 0) == 0) continue;
+    std::stringstream ss(line);
+    std::string problem, status;
+    std::getline(ss, problem, ',');
+    std::getline(ss, status, ',');
+    expected[problem] = status;
+  }
+  return expected;
+}
+
+// The statuses an expected status accepts: it is a floor, so the better status of the same
+// kind passes too (optimal on an almost_optimal row, a certificate on an almost_ one).
+std::vector<SolverStatus> accepted_statuses(const std::string& floor) {
+  using S = SolverStatus;
+  if (floor == "optimal") return {S::optimal};
+  if (floor == "almost_optimal") return {S::optimal, S::almost_optimal};
+  if (floor == "primal_infeasible") return {S::primal_infeasible};
+  if (floor == "almost_primal_infeasible")
+    return {S::primal_infeasible, S::almost_primal_infeasible};
+  if (floor == "dual_infeasible") return {S::dual_infeasible};
+  if (floor == "almost_dual_infeasible") return {S::dual_infeasible, S::almost_dual_infeasible};
+  return {};
+}
+
+// The floor's kind agrees with optimal.csv: a number is solved, an infeasibility is certified.
+bool floor_matches_optimum(const std::string& floor, const std::string& optimum) {
+  if (optimum == "primal infeasible") return floor.find("primal_infeasible") != std::string::npos;
+  if (optimum == "dual infeasible") return floor.find("dual_infeasible") != std::string::npos;
+  return floor == "optimal" || floor == "almost_optimal";
 }
 
 // Smallest eigenvalue of v over the cones, computed here (not with the engine's cone code).
@@ -112,8 +153,15 @@ TEST_CASE("SDPLIB data: every row of optimal.csv has a file of the stated size",
   QSHAPE_REQUIRE_SHARED(csv, "sdplib/optimal.csv");
   const std::vector<SdplibRow> rows = read_optimal_csv(csv);
   REQUIRE(rows.size() >= 20);
+  const std::map<std::string, std::string> expected = read_expected_status();
+  CHECK(expected.size() == rows.size());
   for (const SdplibRow& row : rows) {
     INFO(row.problem);
+    REQUIRE(expected.count(row.problem) == 1);
+    const std::string& floor = expected.at(row.problem);
+    INFO("expected status " << floor);
+    CHECK_FALSE(accepted_statuses(floor).empty());
+    CHECK(floor_matches_optimum(floor, row.optimum));
     const io::ProblemFile file = io::read_sdpa_file(csv.parent_path() / (row.problem + ".dat-s"));
     CHECK(file.problem.num_variables() == row.m);
     Index order_sum = 0;
@@ -125,10 +173,9 @@ TEST_CASE("SDPLIB data: every row of optimal.csv has a file of the stated size",
 
 TEST_CASE("SDPLIB problem (QSHAPE_SDPLIB_PROBLEM) solves as published", "[.sdplib]") {
   const char* name = std::getenv("QSHAPE_SDPLIB_PROBLEM");
-  if (name == nullptr) {
-    WARN("skipped: set QSHAPE_SDPLIB_PROBLEM (ctest -L sdplib does)");
-    return;
-  }
+  if (name == nullptr)
+    return qshape::testing::skip_check("set QSHAPE_SDPLIB_PROBLEM (ctest -L sdplib does)",
+                                       qshape::testing::SkipKind::not_applicable);
   QSHAPE_REQUIRE_SHARED(csv, "sdplib/optimal.csv");
   std::optional<SdplibRow> row;
   for (const SdplibRow& r : read_optimal_csv(csv))
@@ -145,17 +192,24 @@ TEST_CASE("SDPLIB problem (QSHAPE_SDPLIB_PROBLEM) solves as published", "[.sdpli
             << result.solve_time_s << " s, backend " << result.backend << ", max |DIMACS| "
             << max_dimacs << "\n  " << result.message << "\n";
 
+  // The status floor of sdplib_expected_status.csv: a row expected optimal fails on
+  // almost_optimal; a row expected almost_optimal passes on optimal and says so.
+  const std::map<std::string, std::string> expected = read_expected_status();
+  REQUIRE(expected.count(row->problem) == 1);
+  const std::string& floor = expected.at(row->problem);
+  const std::vector<SolverStatus> accepted = accepted_statuses(floor);
+  INFO("status " << to_string(result.status) << ", expected at least " << floor);
+  REQUIRE(std::find(accepted.begin(), accepted.end(), result.status) != accepted.end());
+  std::cout << "  status " << to_string(result.status) << ", expected at least " << floor;
+  if (to_string(result.status) != floor)
+    std::cout << ": better than the floor (raise it in sdplib_expected_status.csv)";
+  std::cout << "\n";
+
   if (row->optimum == "primal infeasible") {
-    REQUIRE((result.status == SolverStatus::primal_infeasible ||
-             result.status == SolverStatus::almost_primal_infeasible));
-    if (result.status != SolverStatus::primal_infeasible) WARN("almost: " << result.message);
     check_primal_certificate(p, result);
     return;
   }
   if (row->optimum == "dual infeasible") {
-    REQUIRE((result.status == SolverStatus::dual_infeasible ||
-             result.status == SolverStatus::almost_dual_infeasible));
-    if (result.status != SolverStatus::dual_infeasible) WARN("almost: " << result.message);
     check_dual_certificate(p, result);
     return;
   }

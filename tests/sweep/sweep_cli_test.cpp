@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "scratch_files.hpp"
+#include "skip.hpp"
 #include "sweep/sweep_output.hpp"
 
 namespace {
@@ -31,10 +32,8 @@ const char* kSweep =
 
 TEST_CASE("three shards run by GNU parallel and merged equal the single-process sweep",
           "[sweep][cli]") {
-  if (run("command -v parallel > /dev/null 2>&1") != 0) {
-    WARN("skipped: GNU parallel is not installed");
-    return;
-  }
+  if (run("command -v parallel > /dev/null 2>&1") != 0)
+    return qshape::testing::skip_check("GNU parallel not installed (Debian package parallel)");
   const auto dir = scratch("parallel");
   const auto file = dir / "s.toml";
   std::ofstream(file) << kSweep;
