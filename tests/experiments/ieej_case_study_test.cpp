@@ -109,7 +109,7 @@ TEST_CASE("the shipped IEEJ config describes the benchmark case", "[ieej][config
   CHECK_THAT(c.locate("ieej.pzt_search_hz"), Catch::StartsWith("ieej-benchmark.toml:"));
 }
 
-TEST_CASE("the shortened IEEJ case gives a 9-case table of finite numbers", "[ieej][case_study]") {
+TEST_CASE("the shortened IEEJ case reproduces the reported 9-case table", "[ieej][case_study]") {
   const auto dir = fresh_directory("run");
   const qe::CaseStudyConfig config = qe::parse_case_study_config(shortened_text(), "short.toml");
   int progress_calls = 0;
@@ -138,7 +138,57 @@ TEST_CASE("the shortened IEEJ case gives a 9-case table of finite numbers", "[ie
     CHECK(r.pes_3sigma_baseline_nm > 0.0);
     CHECK(r.pes_3sigma_ddob_nm > 0.0);
     CHECK(r.baseline_poles.verdict == qshape::filters::NominalStabilityVerdict::stable);
+    // Against the report's full run (kReported). Tolerances, and why:
+    //  - 3 sigma (PES, y_c): 6 %. The record here is 8192 samples (0.16 s) instead of 50 400, so
+    //    the sample standard deviation of these narrow-band records moves by a few % (3 to 5 %
+    //    seen), and Q2's centre is one Welch bin away (below).
+    //  - the ratio of two such 3 sigma: 8 % (their errors add; 5 to 7 % seen).
+    //  - r of the loop with DDOBs: 1e-4. It is Q1's notch radius 1 - pi 100 / 50400, a design
+    //    value independent of the record: the printed 4 digits, and the one-bin shift of Q2.
+    //  - mu peaks: this run's grid has 400 points instead of 1500 (about 2 % apart), so a peak
+    //    found on it is at most the report's (+ its rounding) and may miss the top of a narrow
+    //    resonance by up to 8 % (5 to 6 % seen); its frequency is within 2 % + the printed 0.05
+    //    kHz.
+    const ReportedCase* reported = nullptr;
+    for (const ReportedCase& c : kReported)
+      if (r.name == c.name) reported = &c;
+    REQUIRE(reported != nullptr);
+    CHECK(r.pes_3sigma_baseline_nm == Approx(reported->pes_baseline).epsilon(0.06));
+    CHECK(r.pes_3sigma_ddob_nm == Approx(reported->pes_ddob).epsilon(0.06));
+    CHECK(r.pes_ratio == Approx(reported->ratio).epsilon(0.08));
+    CHECK(r.position_3sigma_baseline_nm == Approx(reported->yc_baseline).epsilon(0.06));
+    CHECK(r.position_3sigma_ddob_nm == Approx(reported->yc_ddob).epsilon(0.06));
+    CHECK(r.ddob_poles.verdict == qshape::filters::NominalStabilityVerdict::hidden_modes_unstable);
+    CHECK(r.ddob_poles.spectral_radius_without_copies == Approx(reported->radius).margin(1e-4));
+    // The baseline loops: radius 0.9895 to 0.9925 (printed digits).
+    CHECK(r.baseline_poles.spectral_radius_without_copies >= 0.9895 - 5e-5);
+    CHECK(r.baseline_poles.spectral_radius_without_copies <= 0.9925 + 5e-5);
+    CHECK(r.mu_peak <= reported->mu + 0.005);
+    CHECK(r.mu_peak >= 0.92 * reported->mu);
+    CHECK(r.mu_baseline_peak <= reported->mu_baseline + 0.005);
+    CHECK(r.mu_baseline_peak >= 0.92 * reported->mu_baseline);
+    CHECK(std::abs(r.mu_peak_hz - 1000.0 * reported->mu_khz) <=
+          0.02 * 1000.0 * reported->mu_khz + 50.0);
   }
+  // Design values that do not depend on the record length match the report to its printed
+  // digits: m1 = 3, P̂1's error 0.85 % to 3 kHz, P̂2's 3.4e-5 to 8 kHz, both Q optimal with
+  // n_k = 24, Theorem 1's verdict hidden_modes_unstable.
+  CHECK(s.m1 == 3);
+  CHECK(s.m2 == 1);
+  CHECK(s.p1_hat_max_relative_error == Approx(0.0085).margin(5e-5));
+  CHECK(s.p2_hat_max_relative_error == Approx(3.4e-5).margin(5e-7));
+  CHECK(s.p1_hat_band_hz == 3000.0);
+  CHECK(s.p2_hat_band_hz == 8000.0);
+  CHECK(s.q1.status == "optimal");
+  CHECK(s.q2.status == "optimal");
+  CHECK(s.q1.n_k == 24);
+  CHECK(s.q2.n_k == 24);
+  CHECK(s.theorem1_verdict == "hidden_modes_unstable");
+  // The centres are Welch bins of the baseline PES: 246 and 6669 Hz in the report (L = 4096);
+  // here L = 2048, whose bins are fs / 2048 = 24.6 Hz apart, so within one bin.
+  const double bin_hz = config.sample_rate_hz / 2048.0;
+  CHECK(std::abs(s.band1.center_hz - 246.0) <= bin_hz);
+  CHECK(std::abs(s.band2.center_hz - 6669.0) <= bin_hz);
   std::printf(
       "ieej design: m1 %d m2 %d P1 err %.5g P2 err %.5g bands %.2f %.2f Hz, gamma %.8g "
       "%.8g, status %s %s, theorem 1 %s r %.5f\n",
