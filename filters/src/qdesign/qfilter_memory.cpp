@@ -66,7 +66,7 @@ double estimated_design_bytes(const QFilterSpec& spec, const QFilterSolveOptions
   const double variables = options.formulation == QFilterFormulation::p_form
                                ? fir_length * (fir_length - 1.0) / 2.0 + fir_length + 1.0
                                : n * (n + 1.0) / 2.0;
-  return kDoubleBytes * (4.0 * variables * variables + 64.0 * n * n);
+  return kDoubleBytes * (5.0 * variables * variables + 64.0 * n * n);
 }
 
 double design_memory_limit_bytes(const QFilterSolveOptions& options) {

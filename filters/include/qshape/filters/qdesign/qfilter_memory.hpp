@@ -10,9 +10,10 @@
 //       8 (64 n^2 + 12 p n + 9 p^2): the Gram matrix (2L+1)^2, the FFT buffers about 6 L^2 and
 //       some 30 dense matrices of order n in the engine; measured peak 54 n^2 doubles at n_k 512;
 //   any other route (the P form, or the reduced form on a generic backend):
-//       8 (4 v^2 + 64 n^2) with v the number of variables (P form: L (L - 1) / 2 + L + 1; reduced:
+//       8 (5 v^2 + 64 n^2) with v the number of variables (P form: L (L - 1) / 2 + L + 1; reduced:
 //       n (n + 1) / 2): the dense Schur complement or KKT matrix of order v and its factor;
-//       measured peak 3 v^2 doubles at n_k 32 and 48.
+//       the peak RSS growth of qshape qfilter --backend generic is about 4.2 v^2 doubles at n_k 24
+//       and 40 (tests/design/qfilter_memory_test.cpp).
 #include <cstddef>
 
 #include "qshape/filters/qdesign/qfilter_design.hpp"
