@@ -91,7 +91,10 @@ function(qshape_add_fuzzer name)
   add_test(NAME fuzz:${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh ${_binary}
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_BINARY_DIR}/${name}_run 20)
-  set_tests_properties(fuzz:${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS fuzz TIMEOUT 120)
+  # A fuzzer that was not built is a skipped check, in the summary of scripts/run-tests.sh (and
+  # a failure with CI=true); the log is the one tests/CMakeLists.txt names.
+  set_tests_properties(fuzz:${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS fuzz TIMEOUT 120
+                       ENVIRONMENT "QSHAPE_SKIP_LOG=${PROJECT_BINARY_DIR}/skipped_checks.log")
 endfunction()
 
 # The SDPA and CBF problem files (`qshape solve`).

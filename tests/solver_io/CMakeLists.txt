@@ -15,8 +15,14 @@ if(EXISTS ${_sdplib_csv})
     list(GET _fields 0 _problem)
     add_test(NAME sdplib:${_problem} COMMAND solver_io_tests "[.sdplib]")
     set_tests_properties(sdplib:${_problem} PROPERTIES LABELS "sdplib;slow" TIMEOUT 900
-                         ENVIRONMENT "QSHAPE_SDPLIB_PROBLEM=${_problem}")
+                         ENVIRONMENT "QSHAPE_SDPLIB_PROBLEM=${_problem}" SKIP_RETURN_CODE 77)
   endforeach()
 endif()
 
 # The readers' fuzzer (fuzz:problem_files) is built and registered by fuzz/CMakeLists.txt.
+
+# Every test added above with add_test (the SDPLIB rows) writes its skipped checks
+# to the summary as well (the discovered ones get this from qshape_add_test_suite).
+get_directory_property(_solver_io_tests TESTS)
+set_property(TEST ${_solver_io_tests} APPEND PROPERTY ENVIRONMENT
+             "QSHAPE_SKIP_LOG=${QSHAPE_SKIP_LOG_FILE}")
