@@ -2,7 +2,7 @@
 include(Catch)
 
 add_library(qshape_catch_main STATIC support/catch_main.cpp support/skip.cpp)
-target_link_libraries(qshape_catch_main PUBLIC Catch2::Catch2)
+target_link_libraries(qshape_catch_main PUBLIC Catch2::Catch2 PRIVATE qshape_solver)
 target_include_directories(qshape_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(qshape_catch_main PUBLIC
   QSHAPE_SHARED_DIR="${QSHAPE_SHARED_DIR}"

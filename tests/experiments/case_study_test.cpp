@@ -66,7 +66,7 @@ TEST_CASE("the shortened case study meets the paper's claims", "[case_study]") {
   CHECK(s.spectrum_check_outside_baseline <= 0.01);
   CHECK(s.spectrum_check_outside_ddob <= 0.01);
 
-  // summary.json holds the keys of the issue, and the figures it lists exist.
+  // summary.json holds the acceptance keys, and the figures it lists exist.
   std::ifstream in(dir / "summary.json");
   REQUIRE(in.good());
   const nlohmann::json j = nlohmann::json::parse(in);

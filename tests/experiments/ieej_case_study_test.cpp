@@ -1,4 +1,4 @@
-// The IEEJ benchmark case of issue 7 (experiments/configs/ieej-benchmark.toml), shortened: the
+// The IEEJ benchmark case (experiments/configs/ieej-benchmark.toml), shortened: the
 // 9-case table, its outputs, and the bad-config cases (config keys of the benchmark model, an
 // infeasible Q specification, an unstable design), each naming the key, its line and what to
 // change, with nothing written.

@@ -1,6 +1,6 @@
 // `qshape qfilter` driven in-process through its CLI11 registration, with the error handling of
-// src/main.cpp (CLI11 parse errors and std::invalid_argument -> exit code 2): the --json keys of
-// issue 4, bad input naming the flag, the structured and generic backends agreeing, and the SDPA
+// src/main.cpp (CLI11 parse errors and std::invalid_argument -> exit code 2): the documented --json
+// keys, bad input naming the flag, the structured and generic backends agreeing, and the SDPA
 // exports of both forms.
 #include <unistd.h>
 
@@ -99,7 +99,7 @@ std::filesystem::path temp_file(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("qfilter --json has the keys of issue 4 and the reference optimum", "[cli][qfilter]") {
+TEST_CASE("qfilter --json has the documented keys and the reference optimum", "[cli][qfilter]") {
   QSHAPE_REQUIRE_SHARED(csv, "qfilter/reference.csv");  // row fs 26400 f0 1000 m 2 nk 8
   const CliRun run = run_qfilter(paper({"--nk", "8", "--json"}));
   INFO(run.err);

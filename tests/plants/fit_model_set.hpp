@@ -1,9 +1,13 @@
 #pragma once
 // Reader of tests/reference/plants/fit_models/fit_models.txt (written by generate_fit_models.py
 // there): random stable models z^-m N/D and their noisy responses, shared by the multi-start fit
-// test and bench/fit_bench.cpp. Malformed files throw std::runtime_error naming the line.
+// tests and bench/fit_bench.cpp, with the exact responses of the true models. Malformed files throw
+// std::runtime_error naming the line.
+#include <algorithm>
+#include <cmath>
 #include <complex>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -107,5 +111,31 @@ class FitModelReader {
   std::ifstream in_;
   int line_ = 0;
 };
+
+// Direct evaluation z^-m N(z^-1)/D(z^-1) of the true model's coefficients on the unit circle.
+inline filters::fit::FrequencyResponseData exact_data(const FitModelCase& c) {
+  filters::fit::FrequencyResponseData d = c.noisy;
+  for (int k = 0; k < d.size(); ++k) {
+    const std::complex<double> q =
+        std::polar(1.0, -2.0 * std::numbers::pi * d.frequency_hz[k] * c.noisy.sample_time);
+    d.response[k] = std::pow(q, c.delay) * c.num.evaluate(q) / c.den.evaluate(q);
+  }
+  return d;
+}
+
+// Rounding floor of evaluating N and D from their monomial coefficients (Horner):
+// eps (sum |a_i| / |D(q)| + sum |b_i| / |N(q)|), max over the points, times 100. Lightly damped
+// poles make |D| small at the resonances, so two correct evaluations differ by this much.
+inline double evaluation_floor(const FitModelCase& c) {
+  double sa = 0.0, sb = 0.0, worst = 0.0;
+  for (double a : c.den.coefficients()) sa += std::abs(a);
+  for (double b : c.num.coefficients()) sb += std::abs(b);
+  for (int k = 0; k < c.noisy.size(); ++k) {
+    const std::complex<double> q =
+        std::polar(1.0, -2.0 * std::numbers::pi * c.noisy.frequency_hz[k] * c.noisy.sample_time);
+    worst = std::max(worst, sa / std::abs(c.den.evaluate(q)) + sb / std::abs(c.num.evaluate(q)));
+  }
+  return 100.0 * 2.2e-16 * worst;
+}
 
 }  // namespace qshape::testing

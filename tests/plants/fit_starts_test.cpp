@@ -28,32 +28,6 @@ qshape::testing::FitModelCase first_model() {
   return cases.front();
 }
 
-// Direct evaluation z^-m N(z^-1)/D(z^-1) of the true model's coefficients on the unit circle.
-FrequencyResponseData exact_data(const qshape::testing::FitModelCase& c) {
-  FrequencyResponseData d = c.noisy;
-  for (int k = 0; k < d.size(); ++k) {
-    const std::complex<double> q =
-        std::polar(1.0, -2.0 * std::numbers::pi * d.frequency_hz[k] * kSampleTime);
-    d.response[k] = std::pow(q, c.delay) * c.num.evaluate(q) / c.den.evaluate(q);
-  }
-  return d;
-}
-
-// Rounding floor of evaluating N and D from their monomial coefficients (Horner):
-// eps (sum |a_i| / |D(q)| + sum |b_i| / |N(q)|), max over the points, times 100. Lightly damped
-// poles make |D| small at the resonances, so two correct evaluations differ by this much.
-double evaluation_floor(const qshape::testing::FitModelCase& c) {
-  double sa = 0.0, sb = 0.0, worst = 0.0;
-  for (double a : c.den.coefficients()) sa += std::abs(a);
-  for (double b : c.num.coefficients()) sb += std::abs(b);
-  for (int k = 0; k < c.noisy.size(); ++k) {
-    const std::complex<double> q =
-        std::polar(1.0, -2.0 * std::numbers::pi * c.noisy.frequency_hz[k] * kSampleTime);
-    worst = std::max(worst, sa / std::abs(c.den.evaluate(q)) + sb / std::abs(c.num.evaluate(q)));
-  }
-  return 100.0 * 2.2e-16 * worst;
-}
-
 }  // namespace
 
 TEST_CASE("refine_frequency_response keeps an exact model and checks its shape", "[fit]") {

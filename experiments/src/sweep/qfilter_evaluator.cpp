@@ -1,8 +1,10 @@
 #include "sweep/qfilter_evaluator.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "qshape/filters/qdesign/closed_form.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
@@ -22,10 +24,15 @@ double number(const nlohmann::json& p, const char* key) {
   return v.get<double>();
 }
 
+// A whole number that fits an int: the cast of anything larger (nk = 1e20) is undefined.
 int whole(const nlohmann::json& p, const char* key) {
   const double v = number(p, key);
   if (v != std::floor(v))
     throw std::invalid_argument(std::string("parameter '") + key + "': not a whole number");
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    throw std::invalid_argument(std::string("parameter '") + key + "': " + std::to_string(v) +
+                                " is out of range (at most " +
+                                std::to_string(std::numeric_limits<int>::max()) + ")");
   return static_cast<int>(v);
 }
 
