@@ -92,6 +92,8 @@ TEST_CASE("fit recovers random stable models of orders 2-12 from exact data", "[
               << " -> ceres " << r.final_cost << "\n";
     CHECK(e_num < 1e-6);
     CHECK(e_den < 1e-6);
+    // The multi-start fit still reproduces exact data: the FRF against the data to 1e-9.
+    CHECK(r.max_relative_error < 1e-9);
     CHECK(r.denominator[0] == 1.0);
     // Ceres never ends worse than the linear fit it started from.
     CHECK(r.final_cost <= r.initial_cost * (1.0 + 1e-9) + 1e-26);
