@@ -36,18 +36,16 @@ StabilityStatement describe_stability(const filters::NominalStabilityReport& rep
           fmt::format("the copy of P̂2 ({}) run by the {} observer", channel2_name, channel1_name);
     const std::string excited_by = copy1 && copy2 ? "at P1 or P2" : (copy1 ? "at P1" : "at P2");
     s.explanation = fmt::format(
-        "{} pole(s) of the implemented loop with |z| >= 1 (spectral radius {:.9f}), all of them "
-        "modes of {}: d and n cannot excite them (the copy and the plant see the same input), "
-        "an input disturbance {} would",
+        "{} pole(s) with |z| >= 1 (largest {:.9f}), all of them modes of {}: d and n cannot "
+        "excite them, since the copy and the plant see the same input; an input disturbance {} "
+        "would",
         outside, report.spectral_radius, copies, excited_by);
     return s;
   }
   std::string causes;
   for (const std::string& m : report.messages) causes += (causes.empty() ? "" : "; ") + m;
-  s.explanation = fmt::format(
-      "{} pole(s) of the implemented loop with |z| >= 1 (spectral radius "
-      "{:.9f}), not only copy modes: {}",
-      outside, report.spectral_radius, causes);
+  s.explanation = fmt::format("{} pole(s) with |z| >= 1 (largest {:.9f}), not only copy modes: {}",
+                              outside, report.spectral_radius, causes);
   return s;
 }
 
