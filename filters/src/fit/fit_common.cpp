@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <Eigen/Dense>
+
 namespace qshape::filters::fit::detail {
 
 BandData select_band(const FrequencyResponseData& data, double low_hz, double high_hz,
@@ -81,6 +83,14 @@ double weighted_cost(const BandData& band, const Polynomial& num, const Polynomi
     cost += std::norm(r);
   }
   return 0.5 * cost;
+}
+
+Eigen::VectorXd column_scaled_least_squares(const Eigen::MatrixXd& a, const Eigen::VectorXd& rhs) {
+  Eigen::VectorXd scale = a.colwise().norm().transpose();
+  for (Eigen::Index j = 0; j < scale.size(); ++j)
+    if (scale[j] == 0.0) scale[j] = 1.0;
+  const Eigen::MatrixXd a_scaled = a * scale.cwiseInverse().asDiagonal();
+  return a_scaled.colPivHouseholderQr().solve(rhs).cwiseQuotient(scale);
 }
 
 }  // namespace qshape::filters::fit::detail

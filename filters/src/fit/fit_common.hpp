@@ -1,6 +1,7 @@
 #pragma once
 // Internal pieces shared by the model fit and the NMP-zero replacement: the band selection, the
-// per-point weights, the error table, and the Ceres solver set-up and status mapping.
+// per-point weights, the error table, the linear least squares of the initial fits, and the Ceres
+// solver set-up and status mapping.
 #include <complex>
 #include <string>
 #include <vector>
@@ -46,6 +47,11 @@ ErrorSummary error_table(const FrequencyResponseData& data, const Polynomial& nu
 
 // 1/2 sum c_k^2 |model_k - h_k|^2 over the band.
 double weighted_cost(const BandData& band, const Polynomial& num, const Polynomial& den, int delay);
+
+// argmin ||a x - rhs|| by column-pivoted QR of a with unit-norm columns (zero columns unscaled):
+// the scaling keeps the QR accurate when numerator and denominator columns differ by orders of
+// magnitude (e.g. a double-integrator plant). Used by the SK and vector-fitting passes.
+Eigen::VectorXd column_scaled_least_squares(const Eigen::MatrixXd& a, const Eigen::VectorXd& rhs);
 
 struct CeresSettings {
   int max_iterations = 300;

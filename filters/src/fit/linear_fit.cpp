@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 
+#include "fit/fit_common.hpp"
+
 namespace qshape::filters::fit {
 
 namespace {
@@ -78,13 +80,7 @@ LinearFitResult sanathanan_koerner_fit(const Eigen::VectorXd& w, const Eigen::Ve
       rhs[k] = r.real();
       rhs[k_points + k] = r.imag();
     }
-    // Column scaling keeps the QR accurate when numerator and denominator columns differ by
-    // orders of magnitude (e.g. a double-integrator plant).
-    Eigen::VectorXd scale = a.colwise().norm().transpose();
-    for (Eigen::Index j = 0; j < scale.size(); ++j)
-      if (scale[j] == 0.0) scale[j] = 1.0;
-    const Eigen::MatrixXd a_scaled = a * scale.cwiseInverse().asDiagonal();
-    const Eigen::VectorXd x = a_scaled.colPivHouseholderQr().solve(rhs).cwiseQuotient(scale);
+    const Eigen::VectorXd x = detail::column_scaled_least_squares(a, rhs);
     Eigen::VectorXd new_den(na + 1);
     new_den[0] = 1.0;
     new_den.tail(na) = x.tail(na);

@@ -8,6 +8,8 @@
 
 #include <Eigen/Dense>
 
+#include "fit/fit_common.hpp"
+
 namespace qshape::filters::fit {
 
 namespace {
@@ -135,11 +137,7 @@ std::vector<cplx> relocate(const PoleSet& poles, const Eigen::VectorXd& w,
     rhs[k] = r.real();
     rhs[k_points + k] = r.imag();
   }
-  Eigen::VectorXd scale = a.colwise().norm().transpose();
-  for (Eigen::Index j = 0; j < scale.size(); ++j)
-    if (scale[j] == 0.0) scale[j] = 1.0;
-  const Eigen::MatrixXd a_scaled = a * scale.cwiseInverse().asDiagonal();
-  const Eigen::VectorXd x = a_scaled.colPivHouseholderQr().solve(rhs).cwiseQuotient(scale);
+  const Eigen::VectorXd x = detail::column_scaled_least_squares(a, rhs);
   if (!x.allFinite())
     throw std::invalid_argument("vector_fitting: the least-squares system is singular");
 
