@@ -9,6 +9,7 @@ target_link_libraries(qshape_experiments PUBLIC qshape_filters qshape_solver CLI
 target_compile_definitions(qshape_experiments PUBLIC
   QSHAPE_EXPERIMENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 qshape_set_warnings(qshape_experiments)
+qshape_precompile_headers(qshape_experiments <fmt/format.h> <nlohmann/json.hpp>)
 # The built-in default config: configs/paper.toml compiled in as a string (config/builtin_config.hpp).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/configs/paper.toml QSHAPE_PAPER_TOML)
 configure_file(src/config/builtin_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/config/builtin_config.hpp @ONLY)

@@ -10,6 +10,7 @@ target_include_directories(qshape_filters
 # LAPACK: the QZ of the H-infinity level-set pencil (src/systems/generalized_eigen.cpp).
 target_link_libraries(qshape_filters PUBLIC qshape_solver Eigen3::Eigen PRIVATE Ceres::ceres fmt::fmt nlohmann_json::nlohmann_json PkgConfig::FFTW3 LAPACK::LAPACK)
 qshape_set_warnings(qshape_filters)
+qshape_precompile_headers(qshape_filters)
 install(TARGETS qshape_filters EXPORT qshapeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,6 +10,8 @@ scripts/install-deps.sh test
 jobs="$(nproc)"
 scripts/configure.sh "$preset"
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
+# Precompiled headers (cmake/QshapePrecompiledHeaders.cmake) are cacheable only with these.
+export CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
 cmake --build --preset "$preset" -j "$jobs"
 skip_log="build/$preset/skipped_checks.log"
 : > "$skip_log"

@@ -12,6 +12,7 @@ target_link_libraries(qshape_solver PUBLIC Eigen3::Eigen BLAS::BLAS
                       PRIVATE LAPACK::LAPACK ${CMAKE_DL_LIBS} qshape_deps_suitesparse PkgConfig::FFTW3
                               fmt::fmt)
 qshape_set_warnings(qshape_solver)
+qshape_precompile_headers(qshape_solver)
 install(TARGETS qshape_solver EXPORT qshapeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -311,9 +311,11 @@ TEST_CASE("an infeasible IEEJ Q specification names the key and the smallest fea
 
 TEST_CASE("an unstable IEEJ design names the Q keys and what to change", "[ieej][case_study]") {
   // A VCM DDOB passband of 2 kHz reaches past the band where P̂1 holds (3 kHz): with the
-  // benchmark's RT plant the loop is unstable, although Theorem 1 (P = P̂) is satisfied.
+  // benchmark's RT plant the loop is unstable, although Theorem 1 (P = P̂) is satisfied. The
+  // nominal case alone is run: the design and its check need no other case.
   const auto dir = fresh_directory("unstable");
-  const std::string t = with_value(shortened_text(), "q1", "bandwidth_hz", "2000.0");
+  std::string t = with_value(shortened_text(), "q1", "bandwidth_hz", "2000.0");
+  t = with_value(t, "ieej", "cases", "[\"RT\"]");
   const std::string what = error_of_run(t, dir);
   CHECK_THAT(what, Catch::StartsWith("the DDOB designed on the nominal case RT makes the "
                                      "benchmark's RT loop unstable"));
