@@ -48,6 +48,7 @@ endif()
 if(QSHAPE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(docs)
 
 # Exported package: find_package(qshape) gives qshape::solver and qshape::filters.
 include(CMakePackageConfigHelpers)

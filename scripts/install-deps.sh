@@ -8,7 +8,7 @@ packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libc
   libopenblas-pthread-dev liblapacke-dev gnuplot-nox)
 if [[ "$profile" == "test" ]]; then
   # Independent references and tools the tests call when present (they skip otherwise).
-  packages+=(python3-scipy coinor-csdp sdpa parallel clang libfuzzer-14-dev)
+  packages+=(python3-scipy coinor-csdp sdpa parallel clang libfuzzer-14-dev doxygen)
 fi
 missing=()
 for p in "${packages[@]}"; do
