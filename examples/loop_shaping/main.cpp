@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,7 @@ void write_svg(const std::string& path, const Eigen::VectorXd& f,
                const std::vector<std::pair<std::string, Eigen::VectorXd>>& curves) {
   const char* colours[] = {"gray", "blue", "red"};
   std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot write");
   out << "<svg xmlns='http://www.w3.org/2000/svg' width='640' height='400'>\n"
       << "<line x1='40' y1='100' x2='620' y2='100' stroke='black' stroke-dasharray='4'/>\n";
   for (std::size_t c = 0; c < curves.size(); ++c) {
@@ -76,7 +78,8 @@ int main(int argc, char** argv) try {
   const Eigen::VectorXcd c_base = qf::frequency_response_hz(c, data.frequency_hz);
   const Eigen::VectorXcd model = qf::frequency_response_hz(p_hat, data.frequency_hz);
   Eigen::VectorXd s(data.size()), s0(data.size());
-  Eigen::VectorXd weight(data.size());  // |W| = max(1.5 |P / P-hat - 1|, 0.05), as the paper's
+  Eigen::VectorXd weight(data.size());  // |W| = max(1.5 |P / P-hat - 1|, 0.05), the measured
+                                        // model error inflated, as the paper's case study does
   for (int k = 0; k < data.size(); ++k) {
     s(k) = std::abs(1.0 / (1.0 + data.response(k) * c_eq(k)));
     s0(k) = std::abs(1.0 / (1.0 + data.response(k) * c_base(k)));
@@ -90,13 +93,10 @@ int main(int argc, char** argv) try {
   const Eigen::VectorXd mu = unit.mu.cwiseProduct(weight);
   Eigen::Index peak = 0;
   mu.maxCoeff(&peak);
-  const auto at = [&](double hz) {
-    int k = 0;
-    while (k + 1 < data.size() && data.frequency_hz(k) < hz) ++k;
-    return k;
-  };
-  std::printf("|S| at %.0f Hz: %.1f dB (baseline %.1f dB)\n", data.frequency_hz(at(300.0)),
-              20 * std::log10(s(at(300.0))), 20 * std::log10(s0(at(300.0))));
+  Eigen::Index k300 = 0;  // the data point nearest 300 Hz
+  (data.frequency_hz.array() - 300.0).abs().minCoeff(&k300);
+  std::printf("|S| at %.0f Hz: %.1f dB (baseline %.1f dB)\n", data.frequency_hz(k300),
+              20 * std::log10(s(k300)), 20 * std::log10(s0(k300)));
   std::printf("mu peak %.3g at %.0f Hz (%s)\n", mu(peak), data.frequency_hz(peak),
               mu(peak) < 1.0 ? "robustly stable" : "mu >= 1: not robustly stable");
 
@@ -104,7 +104,7 @@ int main(int argc, char** argv) try {
   write_svg(figure, data.frequency_hz, {{"|S0| baseline", s0}, {"|S| with DOB", s}, {"mu", mu}});
   std::printf("figure: %s\n", figure.c_str());
   return q.status == qf::QFilterStatus::optimal ? 0 : 1;
-} catch (const std::exception& e) {  // bad data file: the message names the file and line
+} catch (const std::exception& e) {  // e.g. a bad data file: the message names the file and line
   std::fprintf(stderr, "loop_shaping: %s\n", e.what());
   return 2;
 }
