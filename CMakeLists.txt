@@ -14,6 +14,7 @@ option(QSHAPE_BUILD_EXPERIMENTS "Build the qshape command line" ON)
 option(QSHAPE_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(QSHAPE_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(QSHAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(QSHAPE_BUILD_PYTHON "Build the Python module (pybind11) when Python 3 and pybind11 are found" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
@@ -47,6 +48,9 @@ if(QSHAPE_BUILD_TESTS)
 endif()
 if(QSHAPE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(QSHAPE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Exported package: find_package(qshape) gives qshape::solver and qshape::filters.

@@ -5,10 +5,10 @@ set -euo pipefail
 profile="${1:-build}"
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libceres-dev catch2
   libbenchmark-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libfftw3-dev
-  libopenblas-pthread-dev liblapacke-dev gnuplot-nox)
+  libopenblas-pthread-dev liblapacke-dev gnuplot-nox pybind11-dev python3-dev python3-numpy)
 if [[ "$profile" == "test" ]]; then
   # Independent references and tools the tests call when present (they skip otherwise).
-  packages+=(python3-scipy coinor-csdp sdpa parallel clang libfuzzer-14-dev)
+  packages+=(python3-scipy python3-pytest coinor-csdp sdpa parallel clang libfuzzer-14-dev)
 fi
 missing=()
 for p in "${packages[@]}"; do

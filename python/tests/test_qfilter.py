@@ -1,0 +1,69 @@
+"""qshape.design_qfilter gives what `qshape qfilter ... --json` gives, and its Q meets the bounds
+when evaluated independently (scipy.signal.freqz)."""
+import json
+import subprocess
+
+import numpy as np
+import pytest
+import scipy.signal
+
+import qshape
+
+# The paper's configuration (DSCC 2012, Sec. 4): fs 26.4 kHz, notch at 1 kHz with 400 Hz
+# bandwidth, delay m = 2, and the command line's default bounds, -50 dB at DC and at fs/2.
+PAPER = dict(fs=26400.0, f0=1000.0, bw=400.0, m=2)
+
+
+def test_paper_configuration_matches_command_line(qshape_cli):
+    nk = 32
+    cli = json.loads(subprocess.run(
+        [qshape_cli, "qfilter", "--fs", "26400", "--f0", "1000", "--bw", "400", "--m", "2",
+         "--nk", str(nk), "--json"], check=True, capture_output=True, text=True).stdout)
+    design = qshape.design_qfilter(**PAPER, nk=nk)
+    assert design["status"] == cli["status"] == "optimal"
+    assert abs(design["gamma"] - cli["gamma"]) <= 1e-12 * cli["gamma"]
+    assert np.allclose(design["taps"], cli["taps"], rtol=0, atol=1e-9)
+    assert np.allclose(design["q_num"], cli["q_num"], rtol=0, atol=1e-9)
+    assert np.allclose(design["q_den"], cli["q_den"], rtol=0, atol=1e-12)
+    assert design["verification"]["overall"] == "passed"
+    assert [c["limit_db"] for c in design["constraints"]] == [-50.0, -50.0]
+
+
+def test_bounds_hold_by_an_independent_frequency_response():
+    bounds = [(0.0, -50.0), (13200.0, -50.0), (5000.0, -20.0)]
+    design = qshape.design_qfilter(**PAPER, nk=32, bounds=bounds)
+    assert design["status"] == "optimal"
+    hz = np.array([b[0] for b in bounds])
+    _, response = scipy.signal.freqz(design["q_num"], design["q_den"], worN=hz, fs=26400.0)
+    limits = 10.0 ** (np.array([b[1] for b in bounds]) / 20.0)
+    assert np.all(np.abs(response) <= limits * (1 + 1e-6))
+    # The returned TransferFunction is the same Q.
+    assert np.allclose(design["q"].freqresp(hz=hz), response, rtol=1e-12, atol=1e-15)
+    # ||K||_inf recomputed by the library's verification equals the optimum.
+    assert design["hinf_k"] == pytest.approx(design["gamma"], rel=1e-6)
+
+
+def test_closed_form_method():
+    design = qshape.design_qfilter(**PAPER, method="closed-form")
+    assert design["status"] == "closed_form"
+    assert design["nk"] == 1 and design["iterations"] == 0
+
+
+@pytest.mark.parametrize("changes, name", [
+    (dict(fs=-1.0), "fs"),
+    (dict(f0=20000.0), "f0"),
+    (dict(alpha=0.9), "bw/alpha"),
+    (dict(bw=float("nan")), "bw"),
+    (dict(m=-1), "m"),
+    (dict(m=1.5), "m"),
+    (dict(nk=None), "nk"),
+    (dict(m=40), "m"),
+    (dict(bounds=[(0.0,)]), r"bounds\[0\]"),
+    (dict(bounds=[(0.0, -50.0), (20000.0, -50.0)]), r"bounds\[1\]"),
+    (dict(objective="h2"), "objective"),
+])
+def test_bad_input_names_the_argument(changes, name):
+    args = dict(PAPER, nk=8)
+    args.update(changes)
+    with pytest.raises(ValueError, match=rf"^{name}"):
+        qshape.design_qfilter(**args)
