@@ -138,8 +138,9 @@ Options make_options(const py::kwargs& kwargs) {
   return options;
 }
 
-// CVXOPT dims: nonnegative, then second-order, then PSD cones.
-std::vector<solver::ConeSpec> make_cones(py::handle value) {
+// CVXOPT dims: nonnegative, then second-order, then PSD cones. The rows they take must be
+// h_size; counting stops at the first excess, so huge sizes cannot overflow the count.
+std::vector<solver::ConeSpec> make_cones(py::handle value, Eigen::Index h_size) {
   if (!py::isinstance<py::dict>(value))
     throw py::value_error("cones: expected a dict {\"l\": int, \"q\": [int], \"s\": [int]}");
   const auto dims = py::reinterpret_borrow<py::dict>(value);
@@ -171,6 +172,14 @@ std::vector<solver::ConeSpec> make_cones(py::handle value) {
   };
   add_list("q", solver::ConeKind::second_order);
   add_list("s", solver::ConeKind::psd);
+  Eigen::Index rows = 0;  // each size <= 2^31 (2^31 + 1) / 2: no overflow below h_size + that
+  for (const solver::ConeSpec& cone : cones)
+    if ((rows += cone.size()) > h_size) break;
+  if (rows != h_size)
+    throw py::value_error(
+        "cones: the cones take " +
+        (rows > h_size ? "more than " + std::to_string(h_size) : std::to_string(rows)) +
+        " rows of s but h has " + std::to_string(h_size) + " entries");
   return cones;
 }
 
@@ -181,11 +190,7 @@ solver::ConicProblem make_problem(py::handle c, py::handle A, py::handle b, py::
   problem.c = real_vector(c, "c");
   const Eigen::Index n = problem.c.size();
   problem.h = real_vector(h, "h");
-  problem.cones = make_cones(cones);
-  const Eigen::Index rows = solver::cone_offsets(problem.cones).back();
-  if (rows != problem.h.size())
-    throw py::value_error("cones: the cones take " + std::to_string(rows) +
-                          " rows of s but h has " + std::to_string(problem.h.size()) + " entries");
+  problem.cones = make_cones(cones, problem.h.size());
   problem.G = real_matrix(G, "G", problem.h.size(), n);
   if (A.is_none() != b.is_none())
     throw py::value_error(A.is_none() ? "A: required when b is given (or pass b=None)"

@@ -61,7 +61,10 @@ def test_non_finite_and_non_numeric_entries_name_the_argument(changes, name):
 @pytest.mark.parametrize("cones, text", [
     ({"l": 2, "e": [2]}, "unknown cone kind 'e'"),
     ({"l": 3}, "cones: the cones take 3 rows"),
-    ({"l": 2, "q": [3]}, "cones: the cones take 5 rows"),
+    ({"l": 2, "q": [3]}, "cones: the cones take more than 4 rows"),
+    ({"l": 1, "q": [1]}, "cones: the cones take 2 rows"),
+    ({"s": [2**31 - 1] * 8}, "cones: the cones take more than 4 rows"),
+    ({"s": [2**40]}, r"cones\['s'\]\[0\]: out of the range"),
     ({"q": [0, 4]}, r"cones\['q'\]\[0\]"),
     ({"l": -1}, r"cones\['l'\]"),
     ({"l": 4.0}, r"cones\['l'\]"),

@@ -101,3 +101,13 @@ def test_options_by_name():
     assert tight.status == "optimal"
     assert tight.backend != ""
     assert set(tight.timings) >= {"setup_s", "factor_s", "kkt_solve_s"}
+
+
+def test_concurrent_solves_from_threads():
+    # solve releases the GIL; the engine shares nothing between calls, so threads agree.
+    from concurrent.futures import ThreadPoolExecutor
+    c, A, b, G, h, _, _ = lp_data()
+    serial = qshape.solve(c, A, b, G, h, {"l": 7})
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        results = list(pool.map(lambda _: qshape.solve(c, A, b, G, h, {"l": 7}), range(6)))
+    assert all(np.array_equal(r.x, serial.x) for r in results)
