@@ -22,7 +22,7 @@ StateSpace ddob_controller(const DisoController& controller, const Ddob& ddob) {
   // Q_i of each active channel (filled below); u_i = C_i e - c_i.
   int q[2] = {-1, -1};
   for (int i = 1; i <= 2; ++i) {
-    if (ddob.is_active(i)) q[i - 1] = diagram.add_block("Q" + std::to_string(i), ddob.q_filter(i));
+    if (ddob.is_active(i)) q[i - 1] = diagram.add_block(i == 1 ? "Q1" : "Q2", ddob.q_filter(i));
   }
   auto command = [&](int i) {
     const Signal u = block_output(i == 1 ? c1 : c2);
