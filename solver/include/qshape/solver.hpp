@@ -17,4 +17,5 @@
 #include "qshape/solver/settings.hpp"
 #include "qshape/solver/solution.hpp"
 #include "qshape/solver/solve.hpp"
+#include "qshape/solver/solver.hpp"
 #include "qshape/solver/status.hpp"

@@ -38,6 +38,10 @@ class SparseLdlBackend final : public KktBackend {
     order_and_analyze();
   }
 
+  // Same pattern: the same K pattern, so the AMD ordering and LDL's symbolic analysis stand;
+  // only the values of K are assembled again.
+  void update_values(const ConicProblem& problem) override { assemble_pattern(problem); }
+
   FactorStatus factor(const ConeScaling& scaling, const Regularization& reg) override {
     used_ = reg;
     fill_scaling_values(scaling);

@@ -63,20 +63,17 @@ struct Residuals {
 
 class HomogeneousIpm {
  public:
-  HomogeneousIpm(const ConicProblem& problem, const Options& options,
+  HomogeneousIpm(PreparedProblem& prepared, const Options& options,
                  std::chrono::steady_clock::time_point start)
-      : problem_(problem),
+      : problem_(prepared.problem),
         options_(options),
         start_(start),
-        equilibration_(equilibrate(problem, options)),
-        scaled_(apply_equilibration(problem, equilibration_)),
+        equilibration_(prepared.equilibration),
+        scaled_(prepared.scaled),
         cones_(scaled_.cones),
         scaling_(scaled_.cones),
-        lambda_(scaled_.num_cone_rows()) {
-    const BackendKind kind =
-        options.backend == BackendKind::automatic ? select_backend(problem) : options.backend;
-    backend_ = make_kkt_backend(kind, scaled_, options);
-    backend_->analyze(scaled_);
+        lambda_(scaled_.num_cone_rows()),
+        backend_(prepared.backend.get()) {
     kkt_.emplace(scaled_, *backend_, options_);
   }
 
@@ -114,12 +111,13 @@ class HomogeneousIpm {
   const ConicProblem& problem_;
   const Options& options_;
   std::chrono::steady_clock::time_point start_;
-  Equilibration equilibration_;
-  ConicProblem scaled_;
+  const Equilibration& equilibration_;
+  const ConicProblem& scaled_;
   ConeSet cones_;
   ConeScaling scaling_;
-  Vector lambda_;  // W z = W^{-T} s
-  std::unique_ptr<KktBackend> backend_;
+  Vector lambda_;        // W z = W^{-T} s
+  KktBackend* backend_;  // the prepared backend, or fallback_ after a switch to dense
+  std::unique_ptr<KktBackend> fallback_;
   std::optional<KktSolver> kkt_;
   Iterate it_;
   Residuals res_;
@@ -371,8 +369,9 @@ bool HomogeneousIpm::switch_to_dense_backend(int iteration) {
       "KKT solves switched from {} to dense at iteration {} (refined "
       "residual {:.1e})",
       backend_->name(), iteration, kkt_->last_residual());
-  kkt_.emplace(scaled_, *dense, options_);  // before the old backend goes: kkt_ refers to it
-  backend_ = std::move(dense);
+  fallback_ = std::move(dense);
+  backend_ = fallback_.get();
+  kkt_.emplace(scaled_, *backend_, options_);
   return true;
 }
 
@@ -664,9 +663,9 @@ SolveResult HomogeneousIpm::finish(SolverStatus status, const std::string& messa
 
 }  // namespace
 
-SolveResult run_homogeneous_ipm(const ConicProblem& problem, const Options& options,
+SolveResult run_homogeneous_ipm(PreparedProblem& prepared, const Options& options,
                                 std::chrono::steady_clock::time_point start) {
-  HomogeneousIpm ipm(problem, options, start);
+  HomogeneousIpm ipm(prepared, options, start);
   return ipm.run();
 }
 

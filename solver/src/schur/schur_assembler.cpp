@@ -6,10 +6,14 @@ namespace qshape::solver::schur {
 
 SchurAssembler::SchurAssembler(const SparseMatrix& G, std::vector<ConeSpec> cones,
                                const FormulaCostModel& model)
-    : cones_(std::move(cones)) {
-  model.validate();
+    : cones_(std::move(cones)), model_(model) {
+  model_.validate();
+  update_values(G);
+}
+
+void SchurAssembler::update_values(const SparseMatrix& G) {
   structure_ = analyse_blocks(G, cones_);
-  for (PsdBlockPlan& block : structure_.psd) choose_formulas(block, model);
+  for (PsdBlockPlan& block : structure_.psd) choose_formulas(block, model_);
 }
 
 void SchurAssembler::assemble(const std::vector<ConeInverseScaling>& scalings, Eigen::MatrixXd& m) {

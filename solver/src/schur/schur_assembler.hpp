@@ -29,6 +29,10 @@ class SchurAssembler {
 
   // m := the lower triangle of G'(W'W)^{-1}G (n x n; the strict upper triangle is set to zero).
   // Throws std::invalid_argument when the scalings do not fit the cones.
+  // New values of G with the pattern and cones of the construction: the blocks' matrices F_j
+  // (which carry the values) and the formula choice (which reads only their patterns, so it
+  // comes out the same) are derived again; the workspaces are kept.
+  void update_values(const SparseMatrix& G);
   void assemble(const std::vector<ConeInverseScaling>& scalings, Eigen::MatrixXd& m);
 
   Index num_columns() const { return structure_.num_columns; }
@@ -39,6 +43,7 @@ class SchurAssembler {
  private:
   std::vector<ConeSpec> cones_;
   BlockStructure structure_;
+  FormulaCostModel model_;
   PsdWorkspace workspace_;
   Eigen::MatrixXd symmetric_v_;
 };

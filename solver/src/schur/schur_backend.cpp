@@ -39,6 +39,18 @@ void SchurBackend::analyze(const ConicProblem& scaled_problem) {
   factored_ = false;
 }
 
+void SchurBackend::update_values(const ConicProblem& scaled_problem) {
+  if (problem_ != &scaled_problem || !assembler_) {
+    analyze(scaled_problem);
+    return;
+  }
+  assembler_->update_values(scaled_problem.G);
+  dense_a_ = Eigen::MatrixXd(scaled_problem.A);
+  if (dense_a_.cols() != scaled_problem.num_variables())
+    dense_a_.setZero(scaled_problem.num_equalities(), scaled_problem.num_variables());
+  factored_ = false;
+}
+
 bool SchurBackend::factor_with(const Regularization& reg) {
   // M + dp I: the assembler leaves M's lower triangle in m_, which LLT<Lower> reads.
   Eigen::MatrixXd shifted = m_;

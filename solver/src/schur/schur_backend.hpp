@@ -24,6 +24,9 @@ class SchurBackend final : public KktBackend {
 
   std::string_view name() const override { return "schur"; }
   void analyze(const ConicProblem& scaled_problem) override;
+  // The block structure holds G's values, so it is derived again (SchurAssembler::update_values);
+  // the workspaces and M's storage stay.
+  void update_values(const ConicProblem& scaled_problem) override;
   FactorStatus factor(const ConeScaling& scaling, const Regularization& reg) override;
   void solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx, Vector& dy,
              Vector& dz) override;

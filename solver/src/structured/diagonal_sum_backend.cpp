@@ -35,8 +35,9 @@ void DiagonalSumBackend::analyze(const ConicProblem& scaled_problem) {
   if (!analysis.rows)
     throw std::invalid_argument("diagonal_sum backend: the problem lacks the structure: " +
                                 analysis.mismatch);
+  const bool same_leading = rows_ && gram_ && rows_->leading == analysis.rows->leading;
   rows_ = std::move(analysis.rows);
-  gram_.emplace(rows_->leading);
+  if (!same_leading) gram_.emplace(rows_->leading);
   cone_block_offsets_.clear();
   Index offset = 0;
   for (const ConeSpec& cone : rows_->other_cones) {

@@ -42,6 +42,9 @@ namespace qshape::solver::detail {
 class DiagonalSumBackend final : public KktBackend {
  public:
   std::string_view name() const override { return "diagonal_sum"; }
+  // Again on a backend that has analysed a problem (update_values() by default): the rows'
+  // coordinates carry the values and are extracted again; the Gram matrix's FFT buffers and
+  // workspaces, which depend on the order of the leading block only, stay when it is unchanged.
   void analyze(const ConicProblem& scaled_problem) override;
   FactorStatus factor(const ConeScaling& scaling, const Regularization& reg) override;
   void solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx, Vector& dy,

@@ -16,9 +16,12 @@
 // (dp = Regularization::primal, dd = Regularization::dual; a backend that solves K0 exactly or
 // uses another regularisation is fine too), and solve() applies its inverse approximately: the
 // engine runs iterative refinement against K0 around it, so a backend only has to be a good
-// preconditioner. Lifetime: analyze() once per solve, then for each iteration factor() once and
-// solve() a few times. The problem passed to analyze() outlives the backend, which may keep a
-// reference to it. One backend object serves one solve in one thread.
+// preconditioner. Lifetime: analyze() once, then for each iteration factor() once and solve() a
+// few times. A backend may serve several solves of one shape (the Solver object, solver.hpp):
+// between them update_values() brings in new values of A and G, and every solve starts with
+// factor(). The problem passed to analyze() outlives the backend, which may keep a reference to
+// it; its c, b and h change between solves without a call (built-in backends do not read them).
+// One backend object serves one thread.
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -71,8 +74,12 @@ class KktBackend {
   virtual ~KktBackend();
   // Short identifier reported in SolveResult::backend ("dense", "sparse_ldl", "schur", ...).
   virtual std::string_view name() const = 0;
-  // Symbolic work (patterns, orderings, allocations), once per solve.
+  // Symbolic work (patterns, orderings, allocations) and the values of A and G, once per shape.
   virtual void analyze(const ConicProblem& scaled_problem) = 0;
+  // New values of A and G with the sparsity pattern and cones analyze() saw (the same object as
+  // analyze()'s, assigned in place): the value-dependent part of analyze() only. The result must
+  // be what analyze() on the new values would give. Default: analyze() again.
+  virtual void update_values(const ConicProblem& scaled_problem) { analyze(scaled_problem); }
   // Numeric factorisation of K_reg for the scaling of the current iterate.
   virtual FactorStatus factor(const ConeScaling& scaling, const Regularization& reg) = 0;
   // (dx, dy, dz) ~= K_reg^{-1} (rx, ry, rz) with the last successful factorisation. Outputs are
