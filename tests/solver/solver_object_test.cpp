@@ -137,18 +137,18 @@ TEST_CASE("Solver re-solves a small SDPA-form SDP sequence exactly as cold solve
 }
 
 TEST_CASE("Solver re-solves a Q-filter bound sweep exactly as cold solves", "[solver_object]") {
-  // The paper's notch with one magnitude bound whose level is swept: the reduced problems have
-  // one shape and the diagonal-sum backend (as in the sweep runner).
+  // The paper's notch with its DC bound swept (Nyquist at -50 dB): the reduced problems have one
+  // shape and the diagonal-sum backend, as in a sweep over bound levels.
   auto problem_at = [](double level_db) {
     auto spec =
         qshape::filters::QFilterSpec::paper_notch(26400.0, 1000.0, 0.952400111309246, 2, 12);
-    spec.constraints.push_back({3000.0, level_db});
+    spec.constraints = {{0.0, level_db}, {13200.0, -50.0}};
     return qshape::filters::build_qfilter_reduced_problem(spec).problem;
   };
-  const ConicProblem first = problem_at(-20.0);
+  const ConicProblem first = problem_at(-60.0);
   Solver solver(first);
   std::vector<double> objectives;
-  for (double level : {-20.0, -14.0, -8.0, -3.0}) {
+  for (double level : {-60.0, -55.0, -50.0, -45.0}) {
     INFO("level " << level << " dB");
     const ConicProblem P = problem_at(level);
     REQUIRE(solver.has_shape_of(P));

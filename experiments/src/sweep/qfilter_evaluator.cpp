@@ -8,6 +8,7 @@
 
 #include "qshape/filters/qdesign/closed_form.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
+#include "qshape/filters/qdesign/qfilter_solver_cache.hpp"
 #include "qshape/filters/systems/frequency_response.hpp"
 
 namespace qshape::experiments {
@@ -51,13 +52,28 @@ double db(double magnitude) {
   return 20.0 * std::log10(magnitude);
 }
 
+// A worker's engine set-up, reused while its optimal points keep one problem shape.
+struct QFilterWorkerState final : PointEvaluator::WorkerState {
+  filters::QFilterSolverCache cache;
+};
+
 class QFilterEvaluator final : public PointEvaluator {
  public:
   QFilterEvaluator() : descriptor_(qfilter_experiment_descriptor()) {}
   const ExperimentDescriptor& descriptor() const override { return descriptor_; }
 
+  std::unique_ptr<WorkerState> make_worker_state() const override {
+    return std::make_unique<QFilterWorkerState>();
+  }
+
   PointOutcome evaluate(const nlohmann::json& p,
                         const std::vector<std::string>& metrics) const override {
+    return evaluate_with(p, metrics, nullptr);
+  }
+
+  PointOutcome evaluate_with(const nlohmann::json& p, const std::vector<std::string>& metrics,
+                             WorkerState* state) const override {
+    auto* worker = dynamic_cast<QFilterWorkerState*>(state);
     const double fs = number(p, "fs_hz");
     const double f0 = number(p, "f0_hz");
     const double alpha_given = number(p, "alpha");
@@ -75,7 +91,8 @@ class QFilterEvaluator final : public PointEvaluator {
         spec.objective = filters::QFilterObjective::sensitivity_hinf;
       else if (objective != "k")
         throw std::invalid_argument("parameter 'objective': expected \"k\" or \"sensitivity\"");
-      design = filters::design_optimal_qfilter(spec);
+      design = worker != nullptr ? filters::design_optimal_qfilter(spec, worker->cache)
+                                 : filters::design_optimal_qfilter(spec);
     } else if (method == "chen-tomizuka") {
       design = filters::design_chen_tomizuka_bandpass(fs, f0, alpha, m, constraints);
     } else {

@@ -55,9 +55,10 @@ SweepRow make_row(const SweepPoint& point, PointOutcome outcome) {
 }
 
 PointOutcome evaluate_guarded(const PointEvaluator& evaluator, const SweepPoint& point,
-                              const std::vector<std::string>& metrics) {
+                              const std::vector<std::string>& metrics,
+                              PointEvaluator::WorkerState* state) {
   try {
-    return evaluator.evaluate(point.parameters, metrics);
+    return evaluator.evaluate_with(point.parameters, metrics, state);
   } catch (const std::invalid_argument& e) {
     return {"invalid", e.what(), nlohmann::json::object()};
   } catch (const std::exception& e) {
@@ -110,10 +111,13 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const PointEvaluator& evaluator
                 options.interactive_progress);
 
   const auto worker = [&]() {
+    // Consecutive points of one worker often share a problem shape (only a level changes).
+    const std::unique_ptr<PointEvaluator::WorkerState> state = evaluator.make_worker_state();
     while (!stop.load()) {
       const std::size_t i = next.fetch_add(1);
       if (i >= todo.size()) return;
-      SweepRow row = make_row(*todo[i], evaluate_guarded(evaluator, *todo[i], spec.metrics));
+      SweepRow row =
+          make_row(*todo[i], evaluate_guarded(evaluator, *todo[i], spec.metrics, state.get()));
       long long logged = 0;
       {
         std::lock_guard lock(mutex);

@@ -24,6 +24,7 @@
 #include "qshape/filters/qdesign/qfilter_memory.hpp"
 #include "qshape/filters/qdesign/qfilter_problem.hpp"
 #include "qshape/filters/qdesign/qfilter_reduced_problem.hpp"
+#include "qshape/filters/qdesign/qfilter_solver_cache.hpp"
 #include "qshape/filters/qdesign/qfilter_spec.hpp"
 #include "qshape/filters/signal/disturbance.hpp"
 #include "qshape/filters/signal/spectrum_check.hpp"

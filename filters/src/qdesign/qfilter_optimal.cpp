@@ -9,6 +9,7 @@
 #include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/qdesign/qfilter_memory.hpp"
 #include "qshape/filters/qdesign/qfilter_reduced_problem.hpp"
+#include "qshape/filters/qdesign/qfilter_solver_cache.hpp"
 #include "qshape/solver/solve.hpp"
 
 namespace qshape::filters {
@@ -40,9 +41,12 @@ Feasibility feasibility(const QFilterSpec& spec, int fir_order, const QFilterSol
 
 // Solves a built problem (P form or reduced) and turns its solution into a design; without a
 // design and without an infeasibility certificate, the message gets the solver's reason.
+// With a cache, its Solver solves (same result as solver::solve with the cache's options).
 template <class BuiltProblem>
-QFilterDesign solve_built(const BuiltProblem& built, const solver::Options& options) {
-  const solver::SolveResult r = solver::solve(built.problem, options);
+QFilterDesign solve_built(const BuiltProblem& built, const solver::Options& options,
+                          QFilterSolverCache* cache = nullptr) {
+  const solver::SolveResult r =
+      cache != nullptr ? cache->solve(built.problem) : solver::solve(built.problem, options);
   QFilterDesign design = design_from_solution(built, qfilter_status_from_solver(r.status), r.x,
                                               r.iterations, r.solve_time_s);
   design.solver_backend = r.backend;
@@ -67,8 +71,10 @@ bool objective_missed(const QFilterDesign& design) {
 // most twice; a retry is kept only when it is optimal and meets the check.
 constexpr int kMaxTightenings = 2;
 
-QFilterDesign solve_reduced(const QFilterReducedProblem& built, const solver::Options& options) {
-  QFilterDesign design = solve_built(built, options);
+// The retries are one-off cold solves (other tolerances than the cache's Solver).
+QFilterDesign solve_reduced(const QFilterReducedProblem& built, const solver::Options& options,
+                            QFilterSolverCache* cache = nullptr) {
+  QFilterDesign design = solve_built(built, options, cache);
   solver::Options tightened = options;
   double earlier_time_s = 0.0;
   int earlier_iterations = 0;
@@ -107,15 +113,28 @@ void QFilterSolveOptions::validate() const {
         "options.solver.backend: diagonal_sum applies to the reduced formulation only");
 }
 
-QFilterDesign design_optimal_qfilter(const QFilterSpec& spec, const QFilterSolveOptions& options) {
-  options.validate();
+namespace {
+
+QFilterDesign design_optimal(const QFilterSpec& spec, const QFilterSolveOptions& options,
+                             QFilterSolverCache* cache) {
   check_design_memory(spec, options);  // before the problem is built
   if (options.formulation == QFilterFormulation::p_form)
-    return solve_built(build_qfilter_problem(spec), options.solver);
+    return solve_built(build_qfilter_problem(spec), options.solver, cache);
   // With BackendKind::automatic the engine detects the diagonal-sum structure itself
   // (select_backend gives default_reduced_backend()), and keeps its one safeguard: a small
   // system whose refined structured solves lose accuracy near the end goes on with dense.
-  return solve_reduced(build_qfilter_reduced_problem(spec), options.solver);
+  return solve_reduced(build_qfilter_reduced_problem(spec), options.solver, cache);
+}
+
+}  // namespace
+
+QFilterDesign design_optimal_qfilter(const QFilterSpec& spec, const QFilterSolveOptions& options) {
+  options.validate();
+  return design_optimal(spec, options, nullptr);
+}
+
+QFilterDesign design_optimal_qfilter(const QFilterSpec& spec, QFilterSolverCache& cache) {
+  return design_optimal(spec, cache.options(), &cache);
 }
 
 FirOrderSearch find_smallest_feasible_fir_order(const QFilterSpec& spec, int max_fir_order,

@@ -62,6 +62,12 @@ void Equilibration::unscale_dual(const Vector& y_scaled, const Vector& z_scaled,
 }
 
 Equilibration equilibrate(const ConicProblem& problem, const Options& options) {
+  Equilibration e = equilibrate_matrices(problem, options);
+  equilibrate_vectors(problem, options, e);
+  return e;
+}
+
+Equilibration equilibrate_matrices(const ConicProblem& problem, const Options& options) {
   Equilibration e = Equilibration::identity(problem);
   if (!options.equilibrate) return e;
   const Index n = problem.num_variables();
@@ -92,6 +98,14 @@ Equilibration equilibrate(const ConicProblem& problem, const Options& options) {
   clamp_all(e.D);
   clamp_all(e.Ea);
   clamp_all(e.Eg);
+  return e;
+}
+
+void equilibrate_vectors(const ConicProblem& problem, const Options& options, Equilibration& e) {
+  e.cost_scale = 1.0;
+  e.rhs_scale = 1.0;
+  if (!options.equilibrate) return;
+  const Index n = problem.num_variables();
   // Objective and right-hand side to unit infinity norm (clamped), as Clarabel scales its cost.
   const double c_norm = (e.D.cwiseProduct(problem.c)).lpNorm<Eigen::Infinity>();
   double rhs_norm = 0.0;
@@ -101,18 +115,23 @@ Equilibration equilibrate(const ConicProblem& problem, const Options& options) {
     rhs_norm = std::max(rhs_norm, (e.Eg.cwiseProduct(problem.h)).lpNorm<Eigen::Infinity>());
   e.cost_scale = 1.0 / clamp_norm(n > 0 ? c_norm : 0.0, options);
   e.rhs_scale = 1.0 / clamp_norm(rhs_norm, options);
-  return e;
 }
 
 ConicProblem apply_equilibration(const ConicProblem& problem, const Equilibration& e) {
   ConicProblem scaled = problem;
-  scaled.c = e.cost_scale * e.D.cwiseProduct(problem.c);
   scale(scaled.A, e.Ea, e.D);
   scale(scaled.G, e.Eg, e.D);
+  apply_equilibration_to_vectors(problem, e, scaled);
+  return scaled;
+}
+
+void apply_equilibration_to_vectors(const ConicProblem& problem, const Equilibration& e,
+                                    ConicProblem& scaled) {
+  scaled.c = e.cost_scale * e.D.cwiseProduct(problem.c);
   scaled.b = e.rhs_scale * e.Ea.cwiseProduct(problem.b);
   scaled.h = e.rhs_scale * e.Eg.cwiseProduct(problem.h);
   scaled.objective_offset = 0.0;
-  return scaled;
+  scaled.name = problem.name;
 }
 
 }  // namespace qshape::solver::detail

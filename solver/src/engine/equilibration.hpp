@@ -33,4 +33,14 @@ Equilibration equilibrate(const ConicProblem& problem, const Options& options);
 // The scaled problem of the definition above.
 ConicProblem apply_equilibration(const ConicProblem& problem, const Equilibration& scaling);
 
+// The two halves of equilibrate(), for the Solver object, which redoes only the second while A
+// and G keep their values: the Ruiz factors D, Ea, Eg of [A; G] (scalars 1), then sc and sb,
+// which depend on c, b, h and those factors.
+Equilibration equilibrate_matrices(const ConicProblem& problem, const Options& options);
+void equilibrate_vectors(const ConicProblem& problem, const Options& options,
+                         Equilibration& scaling);
+// The c, b and h (and name) of apply_equilibration() into `scaled`; its A and G are left alone.
+void apply_equilibration_to_vectors(const ConicProblem& problem, const Equilibration& scaling,
+                                    ConicProblem& scaled);
+
 }  // namespace qshape::solver::detail

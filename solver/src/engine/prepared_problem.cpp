@@ -43,7 +43,13 @@ std::unique_ptr<PreparedProblem> prepare(const ConicProblem& problem, const Opti
 }
 
 void refresh(PreparedProblem& prepared, const Options& options, bool matrices_changed) {
-  equilibrate_into(prepared, options);
+  if (matrices_changed) {
+    equilibrate_into(prepared, options);
+  } else {
+    // The Ruiz factors and the scaled A and G depend on A and G only.
+    equilibrate_vectors(prepared.problem, options, prepared.equilibration);
+    apply_equilibration_to_vectors(prepared.problem, prepared.equilibration, prepared.scaled);
+  }
   // A custom backend may read any part of the problem: it sees every change.
   if (!matrices_changed && prepared.kind != BackendKind::custom) return;
   const BackendKind kind = resolve_kind(prepared.problem, options);

@@ -4,7 +4,8 @@
 //   per shape (cones, sizes, patterns of A and G): the backend kind, the backend object and the
 //     symbolic part of its analysis (KktBackend::analyze);
 //   per data: the full-shape copy of the problem, its equilibration and the equilibrated
-//     problem, and the value part of the backend's analysis (KktBackend::update_values).
+//     problem (the Ruiz factors and the scaled A and G only when A or G changed), and the value
+//     part of the backend's analysis (KktBackend::update_values).
 // The one-shot solve() goes through the same functions.
 #include <memory>
 

@@ -18,8 +18,9 @@
 //   - the validated options and the problem's storage.
 // Recomputed for every change of data, so that each solve() returns what solve(problem(),
 // options) returns (every field, bit for bit, except the timings):
-//   - the Ruiz equilibration and the equilibrated problem (the factors depend on the values of A
-//     and G, the scalars on c, b and h);
+//   - the equilibration: the Ruiz factors and the scaled A and G after update_values (they depend
+//     on the values of A and G), the objective and right-hand-side scalars and the scaled c, b
+//     and h after every update;
 //   - after update_values: the value part of the backend's analysis (KktBackend::update_values;
 //     the schur block structure and the diagonal_sum coordinates carry G's values), and the
 //     backend kind for BackendKind::automatic, which looks at values (a different kind gets a
