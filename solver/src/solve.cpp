@@ -10,7 +10,8 @@ namespace qshape::solver {
 // The route of the Solver object (solver_object.cpp) for one solve.
 SolveResult solve(const ConicProblem& problem, const Options& options) {
   const auto start = std::chrono::steady_clock::now();
-  const std::unique_ptr<detail::PreparedProblem> prepared = detail::prepare(problem, options);
+  const std::unique_ptr<detail::PreparedProblem> prepared =
+      detail::prepare(problem, options, detail::ProblemCopy::when_reshaped);
   return detail::run_homogeneous_ipm(*prepared, options, start);
 }
 

@@ -64,7 +64,8 @@ SparseMatrix shaped(const SparseMatrix& M, Index rows, Index cols) {
 }  // namespace
 
 Solver::Solver(const ConicProblem& problem, const Options& options)
-    : options_(options), prepared_(detail::prepare(problem, options_)) {}
+    : options_(options),
+      prepared_(detail::prepare(problem, options_, detail::ProblemCopy::always)) {}
 
 Solver::~Solver() = default;
 Solver::Solver(Solver&&) noexcept = default;
@@ -75,14 +76,14 @@ SolveResult Solver::solve() {
 }
 
 void Solver::update_objective(const Vector& c) {
-  ConicProblem& P = prepared_->problem;
+  ConicProblem& P = prepared_->owned;
   check_vector(c, P.num_variables(), "c");
   P.c = c;
   detail::refresh(*prepared_, options_, false);
 }
 
 void Solver::update_rhs(const Vector& b, const Vector& h) {
-  ConicProblem& P = prepared_->problem;
+  ConicProblem& P = prepared_->owned;
   check_vector(b, P.num_equalities(), "b");
   check_vector(h, P.num_cone_rows(), "h");
   P.b = b;
@@ -91,7 +92,7 @@ void Solver::update_rhs(const Vector& b, const Vector& h) {
 }
 
 void Solver::update_values(const SparseMatrix& A, const SparseMatrix& G) {
-  ConicProblem& P = prepared_->problem;
+  ConicProblem& P = prepared_->owned;
   SparseMatrix next_a = shaped(A, P.num_equalities(), P.num_variables());
   SparseMatrix next_g = shaped(G, P.num_cone_rows(), P.num_variables());
   check_matrix(next_a, P.A, "A");
@@ -102,7 +103,7 @@ void Solver::update_values(const SparseMatrix& A, const SparseMatrix& G) {
 }
 
 void Solver::update(const ConicProblem& next) {
-  ConicProblem& P = prepared_->problem;
+  ConicProblem& P = prepared_->owned;
   if (!same_cones(next.cones, P.cones))
     throw std::invalid_argument("cones: differ from the Solver's (build a new Solver for them)");
   check_vector(next.c, P.num_variables(), "c");
@@ -128,7 +129,7 @@ void Solver::update(const ConicProblem& next) {
 }
 
 bool Solver::has_shape_of(const ConicProblem& other) const {
-  const ConicProblem& P = prepared_->problem;
+  const ConicProblem& P = prepared_->owned;
   if (!same_cones(other.cones, P.cones) || other.num_variables() != P.num_variables() ||
       other.num_equalities() != P.num_equalities() || other.num_cone_rows() != P.num_cone_rows())
     return false;
@@ -137,7 +138,7 @@ bool Solver::has_shape_of(const ConicProblem& other) const {
 }
 
 const ConicProblem& Solver::problem() const {
-  return prepared_->problem;
+  return prepared_->problem();
 }
 
 }  // namespace qshape::solver

@@ -65,7 +65,7 @@ class HomogeneousIpm {
  public:
   HomogeneousIpm(PreparedProblem& prepared, const Options& options,
                  std::chrono::steady_clock::time_point start)
-      : problem_(prepared.problem),
+      : problem_(prepared.problem()),
         options_(options),
         start_(start),
         equilibration_(prepared.equilibration),

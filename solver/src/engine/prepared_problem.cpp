@@ -8,8 +8,8 @@ BackendKind resolve_kind(const ConicProblem& problem, const Options& options) {
 }
 
 void equilibrate_into(PreparedProblem& prepared, const Options& options) {
-  prepared.equilibration = equilibrate(prepared.problem, options);
-  prepared.scaled = apply_equilibration(prepared.problem, prepared.equilibration);
+  prepared.equilibration = equilibrate(prepared.problem(), options);
+  prepared.scaled = apply_equilibration(prepared.problem(), prepared.equilibration);
 }
 
 void new_backend(PreparedProblem& prepared, const Options& options) {
@@ -30,14 +30,22 @@ void give_full_shape(ConicProblem& problem) {
   problem.G.makeCompressed();
 }
 
-std::unique_ptr<PreparedProblem> prepare(const ConicProblem& problem, const Options& options) {
+std::unique_ptr<PreparedProblem> prepare(const ConicProblem& problem, const Options& options,
+                                         ProblemCopy copy) {
   validate(problem);
   options.validate();
   auto prepared = std::make_unique<PreparedProblem>();
-  prepared->problem = problem;
-  give_full_shape(prepared->problem);
+  const bool full_shape =
+      problem.A.cols() == problem.num_variables() && problem.G.cols() == problem.num_variables();
+  if (copy == ProblemCopy::always || !full_shape) {
+    prepared->owned = problem;
+    give_full_shape(prepared->owned);
+    prepared->source = &prepared->owned;
+  } else {
+    prepared->source = &problem;
+  }
   equilibrate_into(*prepared, options);
-  prepared->kind = resolve_kind(prepared->problem, options);
+  prepared->kind = resolve_kind(prepared->problem(), options);
   new_backend(*prepared, options);
   return prepared;
 }
@@ -47,12 +55,12 @@ void refresh(PreparedProblem& prepared, const Options& options, bool matrices_ch
     equilibrate_into(prepared, options);
   } else {
     // The Ruiz factors and the scaled A and G depend on A and G only.
-    equilibrate_vectors(prepared.problem, options, prepared.equilibration);
-    apply_equilibration_to_vectors(prepared.problem, prepared.equilibration, prepared.scaled);
+    equilibrate_vectors(prepared.problem(), options, prepared.equilibration);
+    apply_equilibration_to_vectors(prepared.problem(), prepared.equilibration, prepared.scaled);
   }
   // A custom backend may read any part of the problem: it sees every change.
   if (!matrices_changed && prepared.kind != BackendKind::custom) return;
-  const BackendKind kind = resolve_kind(prepared.problem, options);
+  const BackendKind kind = resolve_kind(prepared.problem(), options);
   if (kind != prepared.kind) {
     prepared.kind = kind;
     new_backend(prepared, options);

@@ -15,7 +15,11 @@
 namespace qshape::solver::detail {
 
 struct PreparedProblem {
-  ConicProblem problem;  // validated, A and G of full shape (p x n and m x n)
+  // The problem solved: validated, A and G of full shape (p x n and m x n). Either `owned` or,
+  // for a one-shot solve of a problem that has full shape already, the caller's (not copied).
+  const ConicProblem& problem() const { return *source; }
+  ConicProblem owned;
+  const ConicProblem* source = nullptr;
   Equilibration equilibration;
   // The equilibrated problem. The backend may keep a reference to it, so it is assigned in place
   // and never moved after prepare().
@@ -24,11 +28,17 @@ struct PreparedProblem {
   std::unique_ptr<KktBackend> backend;        // analysed on `scaled`
 };
 
+// Whether prepare() copies the problem: always (the Solver object, which owns and updates it),
+// or only when A or G needs its full shape (a one-shot solve; `problem` then outlives the
+// PreparedProblem).
+enum class ProblemCopy { always, when_reshaped };
+
 // Validates (std::invalid_argument naming the field), gives A and G full shape, equilibrates and
 // builds and analyses the backend. Returned by pointer: `scaled` must keep its address.
-std::unique_ptr<PreparedProblem> prepare(const ConicProblem& problem, const Options& options);
+std::unique_ptr<PreparedProblem> prepare(const ConicProblem& problem, const Options& options,
+                                         ProblemCopy copy);
 
-// After new values in prepared.problem (validated, same shape): equilibrates again and, when the
+// After new values in prepared.owned (validated, same shape): equilibrates again and, when the
 // values of A or G changed (matrices_changed), refreshes the backend. A backend kind that the
 // new values change (select_backend looks at values) gets a new backend, analysed from scratch.
 void refresh(PreparedProblem& prepared, const Options& options, bool matrices_changed);
