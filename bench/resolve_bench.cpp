@@ -13,10 +13,10 @@
 // seconds_per_point from the same run, and, less exposed to the machine's drift:
 //
 //   resolve/interleaved    both routes point by point, alternating which goes first; counters
-//                          cold_seconds_per_point, object_seconds_per_point and their ratio
+//                          thread CPU seconds per point of each route, their mean set-up
+//                          times (SolveResult::timings.setup_s) and the ratios
 //
 // Example: resolve_bench --benchmark_out=/tmp/resolve.json --benchmark_out_format=json
-#include <chrono>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -31,6 +31,7 @@
 #include "qshape/solver/solver.hpp"
 #include "support/allocator_context.hpp"
 #include "support/blas_context.hpp"
+#include "support/process_timer.hpp"
 
 namespace qs = qshape::solver;
 
@@ -116,34 +117,42 @@ void bench_route(benchmark::State& state, const std::vector<qs::ConicProblem>* p
 }
 
 // Both routes point by point, alternating which goes first, so that the machine's drift (its
-// speed changes within seconds under load) reaches both alike; the counters are their seconds
-// per point and the ratio cold / solver_object.
+// speed changes within seconds under load) reaches both alike. Counters per route: thread CPU
+// seconds per point (less exposed to the other processes on a shared machine than wall time)
+// and the mean SolveResult::timings.setup_s (validation, equilibration, backend analysis and
+// initial point; the Solver's excludes update(), which is in its CPU time), with the ratios
+// cold / solver_object.
 void bench_interleaved(benchmark::State& state, const std::vector<qs::ConicProblem>* points) {
-  using Clock = std::chrono::steady_clock;
-  double cold_s = 0.0, object_s = 0.0;
+  double cold_s = 0.0, object_s = 0.0, cold_setup_s = 0.0, object_setup_s = 0.0;
   long long n = 0, different = 0;
   for (auto _ : state) {
     qs::Solver solver(points->front());
     for (std::size_t k = 0; k < points->size(); ++k) {
       qs::SolveResult cold, warm;
       for (int turn = 0; turn < 2; ++turn) {
-        const auto start = Clock::now();
+        const double start = qshape::bench::thread_cpu_seconds();
         if ((turn == 0) == (k % 2 == 0)) {
           cold = qs::solve((*points)[k]);
-          cold_s += std::chrono::duration<double>(Clock::now() - start).count();
+          cold_s += qshape::bench::thread_cpu_seconds() - start;
         } else {
           solver.update((*points)[k]);
           warm = solver.solve();
-          object_s += std::chrono::duration<double>(Clock::now() - start).count();
+          object_s += qshape::bench::thread_cpu_seconds() - start;
         }
       }
+      cold_setup_s += cold.timings.setup_s;
+      object_setup_s += warm.timings.setup_s;
       different += !identical(cold, warm);
       ++n;
     }
   }
-  state.counters["cold_seconds_per_point"] = cold_s / static_cast<double>(n);
-  state.counters["object_seconds_per_point"] = object_s / static_cast<double>(n);
+  const double points_done = static_cast<double>(n);
+  state.counters["cold_cpu_s_per_point"] = cold_s / points_done;
+  state.counters["object_cpu_s_per_point"] = object_s / points_done;
   state.counters["ratio_cold_over_object"] = cold_s / object_s;
+  state.counters["cold_setup_s"] = cold_setup_s / points_done;
+  state.counters["object_setup_s"] = object_setup_s / points_done;
+  state.counters["setup_ratio"] = cold_setup_s / object_setup_s;
   state.counters["identical"] = different == 0 ? 1.0 : 0.0;
 }
 
