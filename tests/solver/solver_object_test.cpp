@@ -120,6 +120,17 @@ TEST_CASE("Solver re-solves an SOCP sequence exactly as cold solves", "[solver_o
     options.backend = backend;
     run_sequence(points, options);
   }
+  // A custom backend (here the sparse one through the factory) is built once by the Solver and
+  // gets update_values() for every change of data.
+  int built = 0;
+  Options custom;
+  custom.backend = BackendKind::custom;
+  custom.custom_backend = [&built](const ConicProblem&) {
+    ++built;
+    return make_sparse_ldl_backend({});
+  };
+  run_sequence(points, custom);
+  CHECK(built == 1 + static_cast<int>(points.size()));  // the Solver's and one per cold solve
 }
 
 TEST_CASE("Solver re-solves a small SDPA-form SDP sequence exactly as cold solves",
@@ -161,6 +172,20 @@ TEST_CASE("Solver re-solves a Q-filter bound sweep exactly as cold solves", "[so
   }
   // The bound is active: the points differ (a looser bound, a smaller optimum).
   for (std::size_t k = 1; k < objectives.size(); ++k) CHECK(objectives[k] < objectives[k - 1]);
+
+  // Values that break the diagonal-sum structure (G = -diag(d) on the PSD rows; one sign
+  // flipped, same pattern) make the automatic choice another backend: the Solver follows it, and
+  // returns to diagonal_sum with the structure.
+  const ConicProblem P = problem_at(-50.0);
+  ConicProblem flipped = P;
+  flipped.G.coeffRef(0, 0) = -flipped.G.coeff(0, 0);
+  REQUIRE(select_backend(flipped) != BackendKind::diagonal_sum);
+  for (const ConicProblem* next : {static_cast<const ConicProblem*>(&flipped), &P}) {
+    solver.update(*next);
+    const SolveResult cold = solve(*next);
+    INFO("backend " << cold.backend);
+    check_identical(solver.solve(), cold);
+  }
 }
 
 TEST_CASE("Solver updates are checked and name the field", "[solver_object]") {
