@@ -46,6 +46,7 @@ class Solver {
   // per-shape work. Keeps copies of both: the arguments need not outlive the Solver.
   explicit Solver(const ConicProblem& problem, const Options& options = {});
   ~Solver();
+  // A moved-from Solver may only be destroyed or assigned to.
   Solver(Solver&&) noexcept;
   Solver& operator=(Solver&&) noexcept;
   Solver(const Solver&) = delete;
