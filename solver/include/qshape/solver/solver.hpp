@@ -15,6 +15,7 @@
 //     diagonal_sum: the Gram matrix's FFT buffers (plans are cached per size anyway) and
 //     workspaces;
 //     dense: nothing (its analysis is a copy of A and G);
+//     custom: the backend options.custom_backend built once, at construction;
 //   - the validated options and the problem's storage.
 // Recomputed for every change of data, so that each solve() returns what solve(problem(),
 // options) returns (every field, bit for bit, except the timings):
@@ -27,7 +28,9 @@
 //     new backend analysed from scratch); a custom backend gets update_values for every change;
 //   - each solve: the iterations from the cold starting point (no warm start), the NT scalings
 //     and every factorisation. A switch to the dense backend lasts for that solve only.
-// A Solver is not thread safe; use one per thread (the objects share nothing).
+// SolveResult::solve_time_s and timings start at the call of solve(): the construction's work
+// and the updates are not in them. A Solver is not thread safe; use one per thread (the objects
+// share nothing).
 #include <memory>
 
 #include "qshape/solver/problem.hpp"
