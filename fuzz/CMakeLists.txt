@@ -28,9 +28,10 @@ endif()
 # toml++ is compiled in (TOML_HEADER_ONLY) so that its parser is instrumented too, without its
 # internal assertions, as in Debian's libtomlplusplus (built with NDEBUG; one of them fires on
 # input the library then reports as a syntax error). Eigen's assertions stay on.
-# sanitizer_ignorelist.txt leaves out a known undefined behaviour of toml++ 3.3 itself.
+# sanitizer_ignorelist.txt leaves out a known undefined behaviour of toml++ 3.3 itself. Line tables
+# are all the crash reports need (full debug info would cost a fifth more compile time).
 set(_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
-set(_fuzz_flags -std=c++20 -O1 -g -fno-omit-frame-pointer ${_fuzz_sanitizers} -DTOML_HEADER_ONLY=1
+set(_fuzz_flags -std=c++20 -O1 -gline-tables-only -fno-omit-frame-pointer ${_fuzz_sanitizers} -DTOML_HEADER_ONLY=1
     "-DTOML_ASSERT(expr)=static_assert(true)"
     -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_ignorelist.txt
     -I${PROJECT_SOURCE_DIR}/solver/include -I${PROJECT_SOURCE_DIR}/solver/src
