@@ -330,9 +330,9 @@ void register_closed_forms(const SweepOptions& options) {
   configure(benchmark::RegisterBenchmark(
       ("closed_chen_tomizuka/nk:" + std::to_string(unique_nk)).c_str(), bench_closed_form,
       std::function<qf::QFilterDesign()>([paper, alpha] {
-        return qf::design_chen_tomizuka_bandpass(
-            paper.sample_rate_hz, paper.center_hz, alpha, paper.delay,
-            qf::paper_default_constraints(paper.sample_rate_hz));
+        return qf::design_chen_tomizuka_bandpass(paper.sample_rate_hz, paper.center_hz, alpha,
+                                                 paper.delay,
+                                                 qf::paper_default_bounds(paper.sample_rate_hz));
       }),
       unique_nk));
   qf::BinomialLowpassSpec binomial;
@@ -341,7 +341,7 @@ void register_closed_forms(const SweepOptions& options) {
   binomial.numerator_order = options.binomial_numerator_order;
   binomial.cutoff_hz = options.binomial_cutoff_hz;
   binomial.delay = paper.delay;
-  binomial.constraints = qf::paper_default_constraints(paper.sample_rate_hz);
+  binomial.constraints = qf::paper_default_bounds(paper.sample_rate_hz);
   binomial.validate();
   configure(benchmark::RegisterBenchmark(
       ("closed_binomial/order:" + std::to_string(binomial.order)).c_str(), bench_closed_form,
@@ -380,9 +380,10 @@ void register_sweep(const SweepOptions& options) {
 // evenly over 3 to 13 kHz (the MA band, where |Q| must stay small).
 qf::QFilterSpec spec_with_bounds(int nk, int bounds) {
   qf::QFilterSpec spec = PaperConfiguration{}.spec(nk);
-  const int extra = bounds - static_cast<int>(spec.constraints.size());
+  const int extra = bounds - static_cast<int>(spec.bounds.size());
   for (int i = 0; i < extra; ++i)
-    spec.constraints.push_back({3000.0 + (13000.0 - 3000.0) * i / std::max(1, extra - 1), -30.0});
+    spec.bounds.push_back(
+        qf::QPointBound{3000.0 + (13000.0 - 3000.0) * i / std::max(1, extra - 1), -30.0});
   spec.validate();
   return spec;
 }

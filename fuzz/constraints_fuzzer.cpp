@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "commands/constraint_input.hpp"
@@ -22,9 +23,13 @@ using qshape::fuzz::violation;
 
 constexpr std::string_view kSource = "fuzz-bounds.csv";
 
-void check_bound(const qshape::filters::MagnitudeConstraint& c) {
-  require_finite(c.hz, "hz");
-  require_finite(c.eps_db, "db");
+void check_bound(const qshape::filters::FrequencyBound& b) {
+  std::visit(
+      [](const auto& c) {
+        require_finite(c.hz, "hz");
+        require_finite(c.limit_db, "db");
+      },
+      b);
 }
 
 void run_csv(const std::string& text) {

@@ -60,7 +60,7 @@ int main(int argc, char** argv) try {
   // Optimal Q for a 300 Hz, 100 Hz wide vibration; m = relative degree of P-hat. |Q| is also
   // kept small at the unmodelled 4.2 kHz mode.
   qf::QFilterSpec spec = qf::QFilterSpec::paper_notch_bandwidth(fs, 300.0, 100.0, fit.delay, 16);
-  spec.constraints.push_back({4200.0, -40.0});
+  spec.bounds.push_back(qshape::filters::QPointBound{4200.0, -40.0});
   const qf::QFilterDesign q = qf::design_optimal_qfilter(spec);
   std::printf("status: %s\ngamma: %.10g\n", std::string(qf::to_string(q.status)).c_str(), q.gamma);
 

@@ -17,8 +17,9 @@ int main() {
   qshape::solver::set_blas_threads_from_environment();
   qf::QFilterSpec spec = qf::QFilterSpec::paper_notch_bandwidth(26400.0, 1000.0, 400.0, 2, 16);
   // Replaces the paper's defaults (-50 dB at DC and at fs/2), so they are listed again.
-  spec.constraints = {{0.0, -50.0},     {13200.0, -50.0}, {3000.0, -60.0},
-                      {11000.0, -50.0}, {12000.0, -50.0}, {12700.0, -50.0}};
+  spec.bounds = {qf::QPointBound{0.0, -50.0},     qf::QPointBound{13200.0, -50.0},
+                 qf::QPointBound{3000.0, -60.0},  qf::QPointBound{11000.0, -50.0},
+                 qf::QPointBound{12000.0, -50.0}, qf::QPointBound{12700.0, -50.0}};
   const qf::QFilterDesign design = qf::design_optimal_qfilter(spec);  // reduced form
 
   const qf::QFilterVerification& v = design.verification;

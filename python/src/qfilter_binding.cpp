@@ -20,7 +20,7 @@
 namespace qshape::python {
 namespace {
 
-using filters::MagnitudeConstraint;
+using filters::FrequencyBound;
 using filters::QFilterDesign;
 using filters::QFilterSpec;
 
@@ -32,7 +32,8 @@ The Q filter of 1 - z^-m Q = F_nf K for the paper's notch
 F_nf = (1 - 2 cos w0 z^-1 + z^-2)/(1 - 2 alpha cos w0 z^-1 + alpha^2 z^-2), w0 = 2 pi f0/fs,
 with alpha given, or alpha = 1 - pi bw/fs (give exactly one of bw and alpha).
 m: delay >= 0; nk: FIR order of K (nk + 1 taps; required for method="optimal").
-bounds: [(hz, db), ...] bounds |Q(e^{j 2 pi hz/fs})| <= 10^(db/20); None gives the paper's
+bounds: [(hz, db), ...] bounds |Q(e^{j 2 pi hz/fs})| <= 10^(db/20); an entry may also be the
+text "q:HZ:DB" or "sensitivity:HZ:DB" (|1 - z^-m Q| <= 10^(DB/20)); None gives the paper's
 -50 dB at DC and at fs/2.  objective: "k" (min ||K||_inf, the paper) or "sensitivity"
 (min ||1 - z^-m Q||_inf).  method: "optimal" (conic engine) or "closed-form".
 backend: "structured" (reduced P-free form, the default) or "generic" (P form of (18)).
@@ -50,24 +51,32 @@ std::string argument_for_field(const std::string& message) {
   if (field.rfind("fir_order", 0) == 0) return "nk";
   if (field.rfind("sample_rate_hz", 0) == 0) return "fs";
   if (field.rfind("notch_", 0) == 0) return "f0/bw/alpha";
-  if (field.rfind("constraints[", 0) == 0)  // "constraints[i]..." -> "bounds[i]"
-    return "bounds" + field.substr(std::string("constraints").size(),
-                                   field.find(']') + 1 - std::string("constraints").size());
+  if (field.rfind("bounds[", 0) == 0) return field.substr(0, field.find(']') + 1);
   return "";
 }
 
-std::vector<MagnitudeConstraint> make_bounds(py::handle bounds) {
+// Each bound a pair (hz, db) on |Q|, or the text form "KIND:HZ:DB" (frequency_bound.hpp).
+std::vector<FrequencyBound> make_bounds(py::handle bounds) {
   if (!py::isinstance<py::sequence>(bounds) || py::isinstance<py::str>(bounds))
-    throw py::value_error("bounds: expected a list of (hz, db) pairs");
-  std::vector<MagnitudeConstraint> constraints;
+    throw py::value_error("bounds: expected a list of (hz, db) pairs or 'kind:hz:db' strings");
+  std::vector<FrequencyBound> constraints;
   const auto list = py::reinterpret_borrow<py::sequence>(bounds);
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string name = "bounds[" + std::to_string(i) + "]";
     const py::object item = list[i];
+    if (py::isinstance<py::str>(item)) {
+      try {
+        constraints.push_back(filters::parse_frequency_bound(item.cast<std::string>()));
+      } catch (const std::invalid_argument& e) {
+        throw py::value_error(name + ": " + e.what());
+      }
+      continue;
+    }
     if (!py::isinstance<py::sequence>(item) || py::isinstance<py::str>(item) || py::len(item) != 2)
       throw py::value_error(name + ": expected a pair (hz, db)");
     const auto pair = py::reinterpret_borrow<py::sequence>(item);
-    constraints.push_back({real_number(pair[0], name + " hz"), real_number(pair[1], name + " db")});
+    constraints.push_back(filters::QPointBound{real_number(pair[0], name + " hz"),
+                                               real_number(pair[1], name + " db")});
   }
   return constraints;
 }
@@ -109,6 +118,7 @@ py::dict design_dict(const QFilterSpec& spec, const QFilterDesign& d) {
   py::list constraints;
   for (const auto& c : v.constraints) {
     py::dict row;
+    row["kind"] = c.kind;
     row["hz"] = c.hz;
     row["limit_db"] = c.limit_db;
     row["achieved_db"] = number_or_none(c.achieved_db);
@@ -116,10 +126,13 @@ py::dict design_dict(const QFilterSpec& spec, const QFilterDesign& d) {
     constraints.append(row);
   }
   if (!has)
-    for (const auto& c : spec.constraints) {
+    for (const auto& b : spec.bounds) {
+      const filters::ConstraintCheck c =
+          filters::check_bound(b, spec, filters::TransferFunction::gain(0.0, spec.sample_time()));
       py::dict row;
+      row["kind"] = c.kind;
       row["hz"] = c.hz;
-      row["limit_db"] = c.eps_db;
+      row["limit_db"] = c.limit_db;
       row["achieved_db"] = py::none();
       constraints.append(row);
     }
@@ -172,7 +185,7 @@ py::dict design_qfilter(py::handle fs_arg, py::handle f0_arg, py::handle bw, py:
     nk = integer(nk_arg, "nk");
   }
   QFilterSpec spec = QFilterSpec::paper_notch(fs, f0, alpha, m, nk);
-  if (!bounds.is_none()) spec.constraints = make_bounds(bounds);  // else the paper's -50 dB
+  if (!bounds.is_none()) spec.bounds = make_bounds(bounds);  // else the paper's -50 dB
   if (objective == "sensitivity") {
     spec.objective = filters::QFilterObjective::sensitivity_hinf;
   } else if (objective != "k") {
@@ -203,7 +216,7 @@ py::dict design_qfilter(py::handle fs_arg, py::handle f0_arg, py::handle bw, py:
     design = filters::design_optimal_qfilter(spec, options);
   } else {
     py::gil_scoped_release release;
-    design = filters::design_chen_tomizuka_bandpass(fs, f0, alpha, m, spec.constraints);
+    design = filters::design_chen_tomizuka_bandpass(fs, f0, alpha, m, spec.bounds);
   }
   return design_dict(spec, design);
 }

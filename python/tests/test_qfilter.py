@@ -43,6 +43,19 @@ def test_bounds_hold_by_an_independent_frequency_response():
     assert design["hinf_k"] == pytest.approx(design["gamma"], rel=1e-6)
 
 
+def test_sensitivity_bound_as_text():
+    bounds = [(0.0, -50.0), "q:13200:-50", "sensitivity:3000:6"]
+    design = qshape.design_qfilter(**PAPER, nk=16, bounds=bounds)
+    assert design["status"] == "optimal"
+    assert [c["kind"] for c in design["constraints"]] == ["q", "q", "sensitivity"]
+    # |1 - z^-m Q| at 3000 Hz by scipy from the returned Q.
+    w = 2 * np.pi * 3000.0 / 26400.0
+    _, q = scipy.signal.freqz(design["q_num"], design["q_den"], worN=[w])
+    s = abs(1 - np.exp(-1j * w * design["m"]) * q[0])
+    assert s <= 10 ** (6.0 / 20) * (1 + 1e-6)
+    assert design["constraints"][2]["achieved_db"] == pytest.approx(20 * np.log10(s), abs=1e-9)
+
+
 def test_closed_form_method():
     design = qshape.design_qfilter(**PAPER, method="closed-form")
     assert design["status"] == "closed_form"
@@ -60,6 +73,8 @@ def test_closed_form_method():
     (dict(m=40), "m"),
     (dict(bounds=[(0.0,)]), r"bounds\[0\]"),
     (dict(bounds=[(0.0, -50.0), (20000.0, -50.0)]), r"bounds\[1\]"),
+    (dict(bounds=[(0.0, -50.0), "band:1:2"]), r"bounds\[1\]"),
+    (dict(bounds=[(0.0, -50.0), "sensitivity:20000:0"]), r"bounds\[1\]"),
     (dict(objective="h2"), "objective"),
 ])
 def test_bad_input_names_the_argument(changes, name):

@@ -15,6 +15,13 @@ using namespace qshape::filters;
 
 namespace {
 
+// The |Q| point bounds of a spec (all its bounds here).
+std::vector<QPointBound> bounds_q(const QFilterSpec& spec) {
+  std::vector<QPointBound> out;
+  for (const FrequencyBound& b : spec.bounds) out.push_back(std::get<QPointBound>(b));
+  return out;
+}
+
 double q_magnitude(const QFilterSpec& spec, const Eigen::VectorXd& taps, double hz) {
   const TransferFunction q = q_from_taps(spec.notch_numerator, spec.notch_denominator, spec.delay,
                                          taps, spec.sample_time());
@@ -34,32 +41,33 @@ double causality_residual(const QFilterSpec& spec, const Eigen::VectorXd& taps) 
 
 TEST_CASE("violated magnitude bounds are restored exactly, (15) kept", "[qfilter][touchup]") {
   QFilterSpec spec = QFilterSpec::paper_notch(26400.0, 1000.0, 0.952400111309246, 2, 24);
-  spec.constraints = {{0.0, -100.0}, {6000.0, -40.0}, {13200.0, -60.0}};
+  spec.bounds = {QPointBound{0.0, -100.0}, QPointBound{6000.0, -40.0}, QPointBound{13200.0, -60.0}};
   const QFilterDesign d = design_optimal_qfilter(spec);
   REQUIRE(has_design(d.status));
-  for (const MagnitudeConstraint& mc : spec.constraints)
-    REQUIRE(q_magnitude(spec, d.taps, mc.hz) <= mc.eps() * (1.0 + 1e-6));
+  for (const QPointBound& mc : bounds_q(spec))
+    REQUIRE(q_magnitude(spec, d.taps, mc.hz) <= mc.limit() * (1.0 + 1e-6));
 
   // Push the DC and the 6 kHz values out by 1e-3 of their bounds along free taps.
   Eigen::VectorXd bad = d.taps;
-  bad(spec.delay) -= 1e-3 * spec.constraints[0].eps();
-  bad(spec.delay + 3) += 2e-3 * spec.constraints[1].eps();
-  const int violated_before = (q_magnitude(spec, bad, 0.0) > spec.constraints[0].eps()) +
-                              (q_magnitude(spec, bad, 6000.0) > spec.constraints[1].eps()) +
-                              (q_magnitude(spec, bad, 13200.0) > spec.constraints[2].eps());
+  bad(spec.delay) -= 1e-3 * std::get<QPointBound>(spec.bounds[0]).limit();
+  bad(spec.delay + 3) += 2e-3 * std::get<QPointBound>(spec.bounds[1]).limit();
+  const int violated_before =
+      (q_magnitude(spec, bad, 0.0) > std::get<QPointBound>(spec.bounds[0]).limit()) +
+      (q_magnitude(spec, bad, 6000.0) > std::get<QPointBound>(spec.bounds[1]).limit()) +
+      (q_magnitude(spec, bad, 13200.0) > std::get<QPointBound>(spec.bounds[2]).limit());
   REQUIRE(violated_before >= 1);
 
   const detail::MagnitudeTouchup fixed = detail::touch_up_magnitude_bounds(spec, bad);
   CHECK(fixed.corrected_constraints == violated_before);
-  for (const MagnitudeConstraint& mc : spec.constraints) {
+  for (const QPointBound& mc : bounds_q(spec)) {
     INFO(mc.hz << " Hz: " << 20.0 * std::log10(q_magnitude(spec, fixed.taps, mc.hz)) << " dB");
-    CHECK(q_magnitude(spec, fixed.taps, mc.hz) <= mc.eps());
+    CHECK(q_magnitude(spec, fixed.taps, mc.hz) <= mc.limit());
   }
   CHECK(causality_residual(spec, fixed.taps) <= 1e-12);
   CHECK((fixed.taps.head(spec.delay) - bad.head(spec.delay)).norm() == 0.0);
   // Least norm: no bigger than the perturbation that caused the violation.
-  CHECK((fixed.taps - bad).norm() <=
-        1e-3 * spec.constraints[0].eps() + 2e-3 * spec.constraints[1].eps());
+  CHECK((fixed.taps - bad).norm() <= 1e-3 * std::get<QPointBound>(spec.bounds[0]).limit() +
+                                         2e-3 * std::get<QPointBound>(spec.bounds[1]).limit());
   CHECK(fixed.taps_change_l1 == Approx((fixed.taps - bad).lpNorm<1>()).epsilon(1e-12));
 
   // Taps that meet every bound come back untouched.
@@ -81,8 +89,9 @@ TEST_CASE("a restoration that cannot meet every bound leaves the taps alone",
   taps(0) = a[0] / b[0];
   taps(1) = (a[1] - b[1] * taps(0)) / b[0];
   REQUIRE(causality_residual(spec, taps) <= 1e-12);
-  REQUIRE(std::max(q_magnitude(spec, taps, 0.0) / spec.constraints[0].eps(),
-                   q_magnitude(spec, taps, 13200.0) / spec.constraints[1].eps()) > 1.0);
+  REQUIRE(std::max(q_magnitude(spec, taps, 0.0) / std::get<QPointBound>(spec.bounds[0]).limit(),
+                   q_magnitude(spec, taps, 13200.0) /
+                       std::get<QPointBound>(spec.bounds[1]).limit()) > 1.0);
   const detail::MagnitudeTouchup out = detail::touch_up_magnitude_bounds(spec, taps);
   CHECK(out.corrected_constraints == 0);
   CHECK((out.taps - taps).norm() == 0.0);

@@ -31,8 +31,8 @@ void check_rows_with_csdp(const std::filesystem::path& csv, int min_nk, int max_
     if (!row.feasible) {
       REQUIRE(r.outcome == CsdpOutcome::infeasible);
       const QFilterDesign d = design_from_solution(built, QFilterStatus::infeasible, {});
-      REQUIRE(d.message.find("constraints[0]") != std::string::npos);
-      REQUIRE(d.message.find("constraints[1]") != std::string::npos);
+      REQUIRE(d.message.find("bounds[0]") != std::string::npos);
+      REQUIRE(d.message.find("bounds[1]") != std::string::npos);
       std::printf("qfilter reference line %2d (m=%d nk=%3d): infeasible (reference infeasible)\n",
                   row.line, row.m, row.nk);
     } else {

@@ -48,7 +48,7 @@ TEST_CASE("reference.csv rows with nk <= 32 by the engine", "[qfilter][engine][r
     INFO(d.message);
     if (!row.feasible) {
       REQUIRE(d.status == QFilterStatus::infeasible);
-      REQUIRE(d.message.find("constraints[1]") != std::string::npos);
+      REQUIRE(d.message.find("bounds[1]") != std::string::npos);
       std::printf("qfilter engine line %2d (m=%d nk=%3d): infeasible, %d iterations, %.3f s\n",
                   row.line, row.m, row.nk, d.iterations, d.solve_time_s);
     } else {
@@ -95,7 +95,7 @@ TEST_CASE("5 random configurations: engine gamma agrees with CSDP on the SDPA ex
     const int m = static_cast<int>(3 * u(rng));  // 0..2
     const int nk = 4 + static_cast<int>(12 * u(rng));
     QFilterSpec spec = QFilterSpec::paper_notch(fs, f0, alpha, m, nk);
-    spec.constraints.push_back({std::min(fs / 2, 1.8 * f0), -10.0 - 10.0 * u(rng)});
+    spec.bounds.push_back(QPointBound{std::min(fs / 2, 1.8 * f0), -10.0 - 10.0 * u(rng)});
     if (trial % 2 == 1) spec.objective = QFilterObjective::sensitivity_hinf;
     INFO("trial " << trial << ": fs " << fs << " f0 " << f0 << " alpha " << alpha << " m " << m
                   << " nk " << nk);
@@ -174,7 +174,8 @@ TEST_CASE("smallest feasible nk", "[qfilter][engine]") {
   CHECK(sb.fir_order == 2);  // nk = 1 infeasible, nk = 2 optimal
   // Unreachable bounds: -60 dB at four frequencies with at most 2 taps.
   QFilterSpec c = b;
-  c.constraints = {{0, -60}, {2000, -60}, {6000, -60}, {13200, -60}};
+  c.bounds = {QPointBound{0, -60}, QPointBound{2000, -60}, QPointBound{6000, -60},
+              QPointBound{13200, -60}};
   const FirOrderSearch sc = find_smallest_feasible_fir_order(c, 2);
   CHECK(sc.fir_order == -1);
 }

@@ -44,7 +44,7 @@ std::complex<double> fk(const QFilterSpec& spec, const Eigen::VectorXd& taps, do
 
 QFilterSpec example_spec(int m, int nk) {
   QFilterSpec spec = QFilterSpec::paper_notch(26400.0, 1000.0, 0.9524, m, nk);
-  spec.constraints.push_back({4000.0, -20.0});
+  spec.bounds.push_back(QPointBound{4000.0, -20.0});
   return spec;
 }
 
@@ -143,11 +143,13 @@ TEST_CASE("cone data of the BRL LMI and of (19) at an arbitrary point", "[qfilte
           REQUIRE(built.layout.positivity_cone == -1);
         }
         // Magnitude cones: (eps, Re(1 - F K), Im(1 - F K)).
-        for (std::size_t i = 0; i < spec.constraints.size(); ++i) {
+        for (std::size_t i = 0; i < spec.bounds.size(); ++i) {
           const auto k = static_cast<std::size_t>(built.layout.first_magnitude_cone) + i;
-          const double w = 2 * std::numbers::pi * spec.constraints[i].hz / spec.sample_rate_hz;
+          const double w =
+              2 * std::numbers::pi * std::get<QPointBound>(spec.bounds[i]).hz / spec.sample_rate_hz;
           const std::complex<double> q = 1.0 - fk(spec, taps, w);
-          REQUIRE(s(offsets[k]) == Approx(spec.constraints[i].eps()).epsilon(1e-15));
+          REQUIRE(s(offsets[k]) ==
+                  Approx(std::get<QPointBound>(spec.bounds[i]).limit()).epsilon(1e-15));
           REQUIRE(std::abs(s(offsets[k] + 1) - q.real()) < 1e-12 * (1 + std::abs(q)));
           REQUIRE(std::abs(s(offsets[k] + 2) - q.imag()) < 1e-12 * (1 + std::abs(q)));
         }
@@ -200,7 +202,7 @@ TEST_CASE("the SDPA form writes each SOC(3) as [t+u1, u2; u2, t-u1]", "[qfilter]
   const Eigen::VectorXd s1 = soc.problem.h - soc.problem.G * x;
   const Eigen::VectorXd s2 = sdpa.problem.h - sdpa.problem.G * x;
   const auto o1 = solver::cone_offsets(soc.problem.cones);
-  for (std::size_t i = 0; i < spec.constraints.size(); ++i) {
+  for (std::size_t i = 0; i < spec.bounds.size(); ++i) {
     const auto k = static_cast<std::size_t>(soc.layout.first_magnitude_cone) + i;
     const double t = s1(o1[k]), u1 = s1(o1[k] + 1), u2 = s1(o1[k] + 2);
     Eigen::Matrix2d expected;

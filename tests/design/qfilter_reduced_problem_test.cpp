@@ -56,7 +56,7 @@ TEST_CASE("reduced problem has the diagonal-sum structure of the structured back
   for (auto objective : {QFilterObjective::k_hinf, QFilterObjective::sensitivity_hinf,
                          QFilterObjective::weighted_sensitivity_hinf}) {
     QFilterSpec spec = paper_row(2, 7);
-    spec.constraints.push_back({3000.0, -20.0});
+    spec.bounds.push_back(QPointBound{3000.0, -20.0});
     spec.objective = objective;
     if (objective == QFilterObjective::weighted_sensitivity_hinf) spec = weighted(spec);
     const QFilterReducedProblem r = build_qfilter_reduced_problem(spec);
@@ -157,7 +157,7 @@ TEST_CASE("reduced form (dense and default backends) and P form agree to 1e-7 on
     QFilterSpec spec = paper_row(c.m, c.nk);
     spec.objective = c.objective;
     if (c.objective == QFilterObjective::weighted_sensitivity_hinf) spec = weighted(spec);
-    if (c.extra_constraint) spec.constraints.push_back({2500.0, -15.0});
+    if (c.extra_constraint) spec.bounds.push_back(QPointBound{2500.0, -15.0});
     INFO("m " << c.m << " nk " << c.nk << " objective " << static_cast<int>(c.objective));
     const QFilterDesign full = design_optimal_qfilter(spec, p_form());
     REQUIRE(full.status == QFilterStatus::optimal);
@@ -258,8 +258,8 @@ TEST_CASE("reduced form: infeasible specification is a status naming the constra
     const QFilterDesign d = design_optimal_qfilter(spec, reduced_dense());
     INFO(d.message);
     CHECK(d.status == QFilterStatus::infeasible);
-    CHECK(d.message.find("constraints[0]") != std::string::npos);
-    CHECK(d.message.find("constraints[1]") != std::string::npos);
+    CHECK(d.message.find("bounds[0]") != std::string::npos);
+    CHECK(d.message.find("bounds[1]") != std::string::npos);
     CHECK(d.formulation == QFilterFormulation::reduced);
   }
 }

@@ -40,11 +40,11 @@ RandomCase random_case(std::mt19937& rng, int trial) {
     for (int i = 1; added < 62 && i < 400; ++i) {
       const double f = 0.5 * fs * i / 400.0;
       if (std::abs(f - f0) < 3.0 * c.bw || i % 3 != 0) continue;
-      c.spec.constraints.push_back({f, -6.0 - 6.0 * u(rng)});
+      c.spec.bounds.push_back(QPointBound{f, -6.0 - 6.0 * u(rng)});
       ++added;
     }
-    while (static_cast<int>(c.spec.constraints.size()) < 64)
-      c.spec.constraints.push_back({0.5 * fs * u(rng) * 0.01, -20.0});  // near DC, loose
+    while (static_cast<int>(c.spec.bounds.size()) < 64)
+      c.spec.bounds.push_back(QPointBound{0.5 * fs * u(rng) * 0.01, -20.0});  // near DC, loose
   }
   return c;
 }
@@ -62,7 +62,7 @@ TEST_CASE("20 random configurations: the reduced form agrees with CSDP on its SD
     const QFilterSpec& spec = c.spec;
     INFO("trial " << trial << ": fs " << spec.sample_rate_hz << " bw " << c.bw << " m "
                   << spec.delay << " nk " << spec.fir_order << " constraints "
-                  << spec.constraints.size());
+                  << spec.bounds.size());
     const QFilterDesign reduced = design_optimal_qfilter(spec);
     // CSDP solves the conic dual of the reduced form (optimal value -gamma); its own primal is
     // our reduced problem, so CSDP's "primal infeasible" (return code 1) is our infeasible spec.
@@ -70,12 +70,12 @@ TEST_CASE("20 random configurations: the reduced form agrees with CSDP on its SD
         build_qfilter_reduced_sdpa_dual(build_qfilter_reduced_problem(spec));
     const qshape::testing::CsdpResult csdp = qshape::testing::run_csdp(dual.problem);
     INFO(reduced.message << " / csdp return code " << csdp.return_code << "\n" << csdp.log);
-    if (spec.constraints.size() == 64) ++with_64;
+    if (spec.bounds.size() == 64) ++with_64;
     if (csdp.return_code == 1) {
       CHECK(reduced.status == QFilterStatus::infeasible);
       ++infeasible;
       std::printf("qfilter random %2d (m=%d nk=%2d p=%2zu): both infeasible\n", trial, spec.delay,
-                  spec.fir_order, spec.constraints.size());
+                  spec.fir_order, spec.bounds.size());
       continue;
     }
     // Return code 0: CSDP's default tolerances met (relative gap and infeasibilities 1e-8).
@@ -87,7 +87,7 @@ TEST_CASE("20 random configurations: the reduced form agrees with CSDP on its SD
     worst = std::max(worst, rel);
     std::printf(
         "qfilter random %2d (m=%d nk=%2d p=%2zu): gamma qshape %.10f CSDP %.10f rel %.2e (%s)\n",
-        trial, spec.delay, spec.fir_order, spec.constraints.size(), reduced.gamma, gamma_csdp, rel,
+        trial, spec.delay, spec.fir_order, spec.bounds.size(), reduced.gamma, gamma_csdp, rel,
         reduced.solver_backend.c_str());
     // Both stop at a relative gap of 1e-8 (CSDP's objtol, qshape's gap_rel): each gamma is within
     // about 1e-8 (1 + 2 gamma) of the optimum, so the two agree to the sum of the two.

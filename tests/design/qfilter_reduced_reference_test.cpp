@@ -31,8 +31,8 @@ int check_rows(const std::filesystem::path& csv, int min_nk, int max_nk) {
     CHECK(d.formulation == QFilterFormulation::reduced);
     if (!row.feasible) {
       CHECK(d.status == QFilterStatus::infeasible);
-      CHECK(d.message.find("constraints[0]") != std::string::npos);
-      CHECK(d.message.find("constraints[1]") != std::string::npos);
+      CHECK(d.message.find("bounds[0]") != std::string::npos);
+      CHECK(d.message.find("bounds[1]") != std::string::npos);
       std::printf("qfilter reduced line %2d (m=%d nk=%3d): %s, %d it, %.3f s (%s)\n", row.line,
                   row.m, row.nk, std::string(to_string(d.status)).c_str(), d.iterations,
                   d.solve_time_s, d.solver_backend.c_str());

@@ -25,7 +25,7 @@ QFilterSpec random_spec(std::mt19937& rng, int trial) {
   const int m = static_cast<int>(3 * u(rng));
   const int nk = 4 + static_cast<int>(12 * u(rng));
   QFilterSpec spec = QFilterSpec::paper_notch(fs, f0, alpha, m, nk);
-  spec.constraints.push_back({std::min(fs / 2, 1.8 * f0), -10.0 - 10.0 * u(rng)});
+  spec.bounds.push_back(QPointBound{std::min(fs / 2, 1.8 * f0), -10.0 - 10.0 * u(rng)});
   if (trial % 2 == 1) spec.objective = QFilterObjective::sensitivity_hinf;
   return spec;
 }
@@ -40,10 +40,10 @@ TEST_CASE("reduced SDPA dual: shape, header sign and qshape's engine give -gamma
     const QFilterReducedProblem reduced = build_qfilter_reduced_problem(spec);
     const QFilterReducedSdpaDual dual = build_qfilter_reduced_sdpa_dual(reduced);
     CHECK(dual.problem.num_equalities() == 0);
-    CHECK(dual.problem.cones.size() == 1 + spec.constraints.size());
+    CHECK(dual.problem.cones.size() == 1 + spec.bounds.size());
     CHECK(dual.equality_multipliers == reduced.problem.num_equalities());
     CHECK(dual.problem.num_variables() ==
-          reduced.problem.num_equalities() + 3 * static_cast<int>(spec.constraints.size()));
+          reduced.problem.num_equalities() + 3 * static_cast<int>(spec.bounds.size()));
     const std::string text = qshape::solver::io::write_sdpa_string(dual.problem);
     CHECK(text.find("optimal value = -gamma") != std::string::npos);
     // The same optimum from the primal (reduced) and from the dual, both by qshape's engine.

@@ -17,9 +17,10 @@ TEST_CASE("a valid paper specification passes validate", "[qfilter][spec]") {
   REQUIRE_NOTHROW(good().validate());
   const QFilterSpec s = QFilterSpec::paper_notch_bandwidth(26400.0, 1000.0, 400.0, 2, 4);
   REQUIRE(s.notch_denominator[2] == Approx(0.952400111309246 * 0.952400111309246).epsilon(1e-14));
-  REQUIRE(s.constraints.size() == 2);
-  REQUIRE(s.constraints[1].hz == 13200.0);
-  REQUIRE(s.constraints[0].eps() == Approx(std::pow(10.0, -2.5)).epsilon(1e-15));
+  REQUIRE(s.bounds.size() == 2);
+  REQUIRE(std::get<QPointBound>(s.bounds[1]).hz == 13200.0);
+  REQUIRE(std::get<QPointBound>(s.bounds[0]).limit() ==
+          Approx(std::pow(10.0, -2.5)).epsilon(1e-15));
 }
 
 TEST_CASE("m > nk + 1 is rejected", "[qfilter][spec]") {
@@ -36,23 +37,24 @@ TEST_CASE("m > nk + 1 is rejected", "[qfilter][spec]") {
 
 TEST_CASE("eps <= 0 (non-finite dB) and NaN bounds are rejected", "[qfilter][spec]") {
   QFilterSpec s = good();
-  s.constraints[0].eps_db = -std::numeric_limits<double>::infinity();  // eps = 0
-  REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("constraints[0].eps_db"));
-  s.constraints[0].eps_db = std::numeric_limits<double>::quiet_NaN();
-  REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("constraints[0].eps_db"));
-  s.constraints[0].eps_db = std::numeric_limits<double>::infinity();
-  REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("constraints[0].eps_db"));
+  std::get<QPointBound>(s.bounds[0]).limit_db =
+      -std::numeric_limits<double>::infinity();  // eps = 0
+  REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("bounds[0].limit_db"));
+  std::get<QPointBound>(s.bounds[0]).limit_db = std::numeric_limits<double>::quiet_NaN();
+  REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("bounds[0].limit_db"));
+  std::get<QPointBound>(s.bounds[0]).limit_db = std::numeric_limits<double>::infinity();
+  REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("bounds[0].limit_db"));
 }
 
 TEST_CASE("frequencies outside [0, fs/2] and NaN frequencies are rejected", "[qfilter][spec]") {
   QFilterSpec s = good();
-  s.constraints.push_back({13200.5, -40.0});
-  REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("constraints[2].hz"));
-  s.constraints[2].hz = -1.0;
-  REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("constraints[2].hz"));
-  s.constraints[2].hz = std::numeric_limits<double>::quiet_NaN();
-  REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("constraints[2].hz"));
-  s.constraints[2].hz = 13200.0;  // Nyquist itself is allowed
+  s.bounds.push_back(QPointBound{13200.5, -40.0});
+  REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("bounds[2].hz"));
+  std::get<QPointBound>(s.bounds[2]).hz = -1.0;
+  REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("bounds[2].hz"));
+  std::get<QPointBound>(s.bounds[2]).hz = std::numeric_limits<double>::quiet_NaN();
+  REQUIRE_THROWS_WITH(s.validate(), Catch::Contains("bounds[2].hz"));
+  std::get<QPointBound>(s.bounds[2]).hz = 13200.0;  // Nyquist itself is allowed
   REQUIRE_NOTHROW(s.validate());
 }
 

@@ -215,3 +215,42 @@ TEST_CASE("qfilter --export-sdpa writes the P form (+gamma) and the reduced dual
     std::filesystem::remove(file);
   }
 }
+
+TEST_CASE("qfilter --constraint sensitivity:HZ:DB: the bound is imposed and listed with its kind",
+          "[cli][qfilter]") {
+  const CliRun run =
+      run_qfilter(paper({"--nk", "8", "--constraint", "0:-50", "--constraint", "q:13200:-50",
+                         "--constraint", "sensitivity:3000:6", "--json"}));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  CHECK(j["status"] == "optimal");
+  REQUIRE(j["constraints"].size() == 3);
+  CHECK(j["constraints"][0]["kind"] == "q");
+  CHECK(j["constraints"][1]["kind"] == "q");
+  const auto& s = j["constraints"][2];
+  CHECK(s["kind"] == "sensitivity");
+  CHECK(s["hz"] == 3000.0);
+  CHECK(s["limit_db"] == 6.0);
+  CHECK(s["achieved_db"].get<double>() <= 6.0 + 1e-5);
+  CHECK(s["check"] == "passed");
+  // An unknown kind is bad input naming the option.
+  const CliRun bad = run_qfilter(paper({"--nk", "8", "--constraint", "band:1:2"}));
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("--constraint 'band:1:2': unknown bound kind 'band'"));
+}
+
+TEST_CASE("qfilter --constraints CSV with kind,hz,db rows", "[cli][qfilter]") {
+  const auto csv = temp_file("kinds.csv");
+  std::ofstream(csv) << "kind,hz,db\nq,0,-50\n13200,-50\nsensitivity,3000,6\n";
+  const CliRun run = run_qfilter(paper({"--nk", "8", "--constraints", csv.string(), "--json"}));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  REQUIRE(j["constraints"].size() == 3);
+  CHECK(j["constraints"][2]["kind"] == "sensitivity");
+  std::ofstream(csv) << "sensitivity,3000\nfoo,1,2\n";
+  const CliRun bad = run_qfilter(paper({"--nk", "8", "--constraints", csv.string()}));
+  CHECK(bad.exit_code == 2);
+  std::filesystem::remove(csv);
+}

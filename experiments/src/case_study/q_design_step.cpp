@@ -12,10 +12,12 @@ filters::QFilterSpec bandpass_q_spec(const CaseStudyConfig& config,
   filters::QFilterSpec spec = filters::QFilterSpec::paper_notch_bandwidth(
       config.sample_rate_hz, request.center_hz, request.bandwidth_hz, request.delay,
       request.fir_order);
-  spec.constraints = {{0.0, config.dc_db}, {0.5 * config.sample_rate_hz, config.nyquist_db}};
+  spec.bounds = {filters::QPointBound{0.0, config.dc_db},
+                 filters::QPointBound{0.5 * config.sample_rate_hz, config.nyquist_db}};
   for (const MagnitudeLimit& lim : config.extra_limits)
-    spec.constraints.push_back({lim.hz, lim.db});
-  for (const MagnitudeLimit& lim : request.extra) spec.constraints.push_back({lim.hz, lim.db});
+    spec.bounds.push_back(filters::QPointBound{lim.hz, lim.db});
+  for (const MagnitudeLimit& lim : request.extra)
+    spec.bounds.push_back(filters::QPointBound{lim.hz, lim.db});
   spec.objective = filters::QFilterObjective::k_hinf;  // the paper's objective, min ||K||_inf
   return spec;
 }

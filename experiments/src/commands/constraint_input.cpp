@@ -1,5 +1,6 @@
 #include "commands/constraint_input.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -8,7 +9,7 @@
 namespace qshape::cli {
 namespace {
 
-using filters::MagnitudeConstraint;
+using filters::FrequencyBound;
 
 // A whole field as a finite double (a NaN or infinite bound has no meaning).
 double parse_number(const std::string& text, const std::string& what) {
@@ -40,18 +41,17 @@ bool is_header(std::string a, std::string b) {
 
 }  // namespace
 
-MagnitudeConstraint parse_constraint_option(const std::string& text) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos)
-    throw std::invalid_argument("--constraint '" + text + "': expected HZ:DB, e.g. 0:-50");
-  const std::string what = "--constraint '" + text + "'";
-  return {parse_number(trim(text.substr(0, colon)), what + " (hz)"),
-          parse_number(trim(text.substr(colon + 1)), what + " (db)")};
+FrequencyBound parse_constraint_option(const std::string& text) {
+  try {
+    return filters::parse_frequency_bound(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("--constraint '" + text + "': " + e.what());
+  }
 }
 
-std::vector<MagnitudeConstraint> parse_constraints_csv(std::istream& in, const std::string& source,
-                                                       std::vector<std::string>& sources) {
-  std::vector<MagnitudeConstraint> out;
+std::vector<FrequencyBound> parse_constraints_csv(std::istream& in, const std::string& source,
+                                                  std::vector<std::string>& sources) {
+  std::vector<FrequencyBound> out;
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {
@@ -60,19 +60,36 @@ std::vector<MagnitudeConstraint> parse_constraints_csv(std::istream& in, const s
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
     const auto comma = t.find(',');
-    if (comma == std::string::npos || t.find(',', comma + 1) != std::string::npos)
-      throw std::invalid_argument(where + ": expected two fields 'hz,db', got '" + t + "'");
+    const auto comma2 = comma == std::string::npos ? comma : t.find(',', comma + 1);
+    if (comma == std::string::npos ||
+        (comma2 != std::string::npos && t.find(',', comma2 + 1) != std::string::npos))
+      throw std::invalid_argument(where + ": expected 'hz,db' or 'kind,hz,db', got '" + t + "'");
+    if (comma2 != std::string::npos) {  // kind,hz,db: the text form KIND:HZ:DB
+      std::string text = t;
+      std::replace(text.begin(), text.end(), ',', ':');
+      if (out.empty() &&
+          is_header(trim(t.substr(comma + 1, comma2 - comma - 1)), trim(t.substr(comma2 + 1))))
+        continue;
+      try {
+        out.push_back(filters::parse_frequency_bound(text));
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(where + ": " + e.what());
+      }
+      sources.push_back("--constraints " + where);
+      continue;
+    }
     const std::string a = trim(t.substr(0, comma)), b = trim(t.substr(comma + 1));
     if (out.empty() && is_header(a, b)) continue;
-    out.push_back({parse_number(a, where + ": hz"), parse_number(b, where + ": db")});
+    out.push_back(
+        filters::QPointBound{parse_number(a, where + ": hz"), parse_number(b, where + ": db")});
     sources.push_back("--constraints " + where);
   }
   if (out.empty()) throw std::invalid_argument("--constraints " + source + ": no constraints");
   return out;
 }
 
-std::vector<MagnitudeConstraint> read_constraints_csv(const std::string& path,
-                                                      std::vector<std::string>& sources) {
+std::vector<FrequencyBound> read_constraints_csv(const std::string& path,
+                                                 std::vector<std::string>& sources) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("--constraints " + path + ": cannot open the file");
   return parse_constraints_csv(in, path, sources);

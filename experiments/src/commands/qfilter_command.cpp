@@ -29,7 +29,7 @@
 namespace qshape::cli {
 namespace {
 
-using filters::MagnitudeConstraint;
+using filters::FrequencyBound;
 using filters::QFilterDesign;
 using filters::QFilterSpec;
 using filters::QFilterStatus;
@@ -41,7 +41,7 @@ struct QFilterArguments {
   double alpha = std::numeric_limits<double>::quiet_NaN();
   int m = 0;
   int nk = -1;
-  std::vector<std::string> constraints;  // "HZ:DB"
+  std::vector<std::string> constraints;  // "[KIND:]HZ:DB"
   // Filled by make_spec: where each constraint of the spec came from, for error messages.
   std::vector<std::string> constraint_sources;
   std::string constraints_file;
@@ -72,8 +72,8 @@ std::string flag_for_field(const std::string& message, const std::vector<std::st
   if (field.rfind("fir_order", 0) == 0) return "--nk";
   if (field.rfind("sample_rate_hz", 0) == 0) return "--fs";
   if (field.rfind("notch_", 0) == 0) return "--f0/--bw/--alpha";
-  if (field.rfind("constraints[", 0) == 0) {
-    const std::size_t index = std::stoul(field.substr(std::string("constraints[").size()));
+  if (field.rfind("bounds[", 0) == 0) {
+    const std::size_t index = std::stoul(field.substr(std::string("bounds[").size()));
     if (index < sources.size()) return sources[index];
   }
   return "";
@@ -111,7 +111,7 @@ QFilterSpec make_spec(QFilterArguments& args) {
     throw std::invalid_argument("--f0: the notch centre must lie in (0, fs/2) = (0, " +
                                 std::to_string(0.5 * args.fs) + ") Hz");
   QFilterSpec spec = QFilterSpec::paper_notch(args.fs, args.f0, alpha, args.m, nk);
-  std::vector<MagnitudeConstraint> constraints;
+  std::vector<FrequencyBound> constraints;
   args.constraint_sources.clear();
   for (const std::string& c : args.constraints) {
     constraints.push_back(parse_constraint_option(c));
@@ -121,7 +121,7 @@ QFilterSpec make_spec(QFilterArguments& args) {
     const auto more = read_constraints_csv(args.constraints_file, args.constraint_sources);
     constraints.insert(constraints.end(), more.begin(), more.end());
   }
-  if (!constraints.empty()) spec.constraints = constraints;  // else the paper's -50 dB defaults
+  if (!constraints.empty()) spec.bounds = constraints;  // else the paper's -50 dB defaults
   if (args.objective == "sensitivity") {
     spec.objective = filters::QFilterObjective::sensitivity_hinf;
   } else if (args.objective != "k") {
@@ -180,13 +180,19 @@ nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smal
   const auto& v = d.verification;
   nlohmann::json constraints = nlohmann::json::array();
   for (const auto& c : v.constraints)
-    constraints.push_back({{"hz", c.hz},
+    constraints.push_back({{"kind", c.kind},
+                           {"hz", c.hz},
                            {"limit_db", c.limit_db},
                            {"achieved_db", number_or_null(c.achieved_db)},
                            {"check", std::string(filters::to_string(c.outcome))}});
   if (!filters::has_design(d.status))
-    for (const auto& c : spec.constraints)
-      constraints.push_back({{"hz", c.hz}, {"limit_db", c.eps_db}, {"achieved_db", nullptr}});
+    for (const auto& b : spec.bounds) {
+      // The kind, hz and limit as the check reports them; no Q, so no achieved value.
+      const filters::ConstraintCheck c =
+          filters::check_bound(b, spec, filters::TransferFunction::gain(0.0, spec.sample_time()));
+      constraints.push_back(
+          {{"kind", c.kind}, {"hz", c.hz}, {"limit_db", c.limit_db}, {"achieved_db", nullptr}});
+    }
   nlohmann::json taps = nlohmann::json::array(), num = nlohmann::json::array(),
                  den = nlohmann::json::array();
   for (Eigen::Index i = 0; i < d.taps.size(); ++i) taps.push_back(d.taps(i));
@@ -254,9 +260,9 @@ void print_summary(const QFilterSpec& spec, const QFilterDesign& d, int smallest
             << std::setprecision(4) << db(v.hinf_sensitivity_factor) << " dB)\n";
   std::cout << "constraints:\n";
   for (const auto& c : v.constraints)
-    std::cout << "  " << std::setw(10) << c.hz << " Hz  limit " << std::setw(8) << c.limit_db
-              << " dB  achieved " << std::setw(9) << c.achieved_db << " dB  "
-              << filters::to_string(c.outcome) << "\n";
+    std::cout << "  " << std::setw(11) << c.kind << std::setw(10) << c.hz << " Hz  limit "
+              << std::setw(8) << c.limit_db << " dB  achieved " << std::setw(9) << c.achieved_db
+              << " dB  " << filters::to_string(c.outcome) << "\n";
   std::cout << "taps: " << d.taps.size() << ", Q numerator degree " << d.q.numerator().degree()
             << ", denominator degree " << d.q.denominator().degree() << "\n";
   if (d.method == filters::QFilterMethod::optimal)
@@ -301,7 +307,7 @@ ExitCode run_qfilter(QFilterArguments args) {
     design = filters::design_optimal_qfilter(spec, options);
   } else {
     design = filters::design_chen_tomizuka_bandpass(spec.sample_rate_hz, args.f0, notch_alpha(args),
-                                                    spec.delay, spec.constraints);
+                                                    spec.delay, spec.bounds);
   }
   int smallest = -2;  // not searched
   if (args.search_nk >= 0 && (design.status == QFilterStatus::infeasible ||
@@ -341,8 +347,10 @@ void register_qfilter_command(CLI::App& app, CommandContext& context) {
       ->required();
   cmd->add_option("--nk", args->nk, "FIR order nk of K (required for --method optimal)");
   cmd->add_option("--constraint", args->constraints,
-                  "Magnitude bound HZ:DB on |Q| (repeatable; default 0:-50 and fs/2:-50)");
-  cmd->add_option("--constraints", args->constraints_file, "CSV file of 'hz,db' bounds");
+                  "Frequency bound [KIND:]HZ:DB, KIND q (|Q|, the default) or sensitivity "
+                  "(|1 - z^-m Q|) (repeatable; default 0:-50 and fs/2:-50 on |Q|)");
+  cmd->add_option("--constraints", args->constraints_file,
+                  "CSV file of 'hz,db' (|Q|) or 'kind,hz,db' bounds");
   cmd->add_option("--objective", args->objective,
                   "k: min ||K||_inf (paper); sensitivity: min ||1 - z^-m Q||_inf")
       ->check(CLI::IsMember({"k", "sensitivity"}));

@@ -13,9 +13,10 @@
 namespace qshape::experiments {
 namespace {
 
-using filters::MagnitudeConstraint;
+using filters::FrequencyBound;
 using filters::QFilterDesign;
 using filters::QFilterSpec;
+using filters::QPointBound;
 
 double number(const nlohmann::json& p, const char* key) {
   const auto& v = p.at(key);
@@ -36,13 +37,13 @@ int whole(const nlohmann::json& p, const char* key) {
   return static_cast<int>(v);
 }
 
-std::vector<MagnitudeConstraint> constraints_of(const nlohmann::json& p, double fs) {
-  std::vector<MagnitudeConstraint> out{{0.0, number(p, "dc_db")},
-                                       {fs / 2, number(p, "nyquist_db")}};
+std::vector<FrequencyBound> constraints_of(const nlohmann::json& p, double fs) {
+  std::vector<FrequencyBound> out{QPointBound{0.0, number(p, "dc_db")},
+                                  QPointBound{fs / 2, number(p, "nyquist_db")}};
   for (const auto& c : p.at("constraints")) {
     if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number())
       throw std::invalid_argument("parameter 'constraints': expected [[hz, db], ...]");
-    out.push_back({c[0].get<double>(), c[1].get<double>()});
+    out.push_back(QPointBound{c[0].get<double>(), c[1].get<double>()});
   }
   return out;
 }
@@ -69,7 +70,7 @@ class QFilterEvaluator final : public PointEvaluator {
     QFilterDesign design;
     if (method == "optimal") {
       QFilterSpec spec = QFilterSpec::paper_notch(fs, f0, alpha, m, whole(p, "nk"));
-      spec.constraints = constraints;
+      spec.bounds = constraints;
       const std::string objective = p.at("objective").get<std::string>();
       if (objective == "sensitivity")
         spec.objective = filters::QFilterObjective::sensitivity_hinf;

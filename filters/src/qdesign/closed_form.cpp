@@ -50,7 +50,7 @@ QFilterDesign design_causal_unique(const QFilterSpec& spec) {
 
 QFilterSpec chen_tomizuka_spec(const Polynomial& annihilator, double alpha, int delay,
                                double sample_rate_hz,
-                               const std::vector<MagnitudeConstraint>& constraints) {
+                               const std::vector<FrequencyBound>& constraints) {
   if (!(std::isfinite(alpha) && alpha >= 0.0 && alpha < 1.0))
     throw std::invalid_argument("alpha: must be in [0, 1)");
   if (annihilator[0] != 1.0)
@@ -61,14 +61,14 @@ QFilterSpec chen_tomizuka_spec(const Polynomial& annihilator, double alpha, int 
   spec.notch_denominator = annihilator.scaled_argument(alpha);  // A(alpha z^-1)
   spec.delay = delay;
   spec.fir_order = delay > 0 ? delay - 1 : 0;
-  spec.constraints = constraints;
+  spec.bounds = constraints;
   spec.validate();
   return spec;
 }
 
 QFilterDesign design_chen_tomizuka_bandpass(const Polynomial& annihilator, double alpha, int delay,
                                             double sample_rate_hz,
-                                            const std::vector<MagnitudeConstraint>& constraints) {
+                                            const std::vector<FrequencyBound>& constraints) {
   const QFilterSpec spec =
       chen_tomizuka_spec(annihilator, alpha, delay, sample_rate_hz, constraints);
   Eigen::VectorXd taps;
@@ -85,7 +85,7 @@ QFilterDesign design_chen_tomizuka_bandpass(const Polynomial& annihilator, doubl
 
 QFilterDesign design_chen_tomizuka_bandpass(double sample_rate_hz, double center_hz, double alpha,
                                             int delay,
-                                            const std::vector<MagnitudeConstraint>& constraints) {
+                                            const std::vector<FrequencyBound>& constraints) {
   if (!(std::isfinite(sample_rate_hz) && sample_rate_hz > 0.0))
     throw std::invalid_argument("sample_rate_hz: must be finite and positive");
   if (!(std::isfinite(center_hz) && center_hz > 0.0 && center_hz < 0.5 * sample_rate_hz))
@@ -105,13 +105,9 @@ void BinomialLowpassSpec::validate() const {
   if (!(std::isfinite(cutoff_hz) && cutoff_hz > 0.0 && cutoff_hz < 0.5 * sample_rate_hz))
     fail("cutoff_hz: must be in (0, fs/2)");
   if (delay < 0) fail("delay: must be >= 0");
-  for (std::size_t i = 0; i < constraints.size(); ++i) {
-    const auto& c = constraints[i];
-    const std::string f = "constraints[" + std::to_string(i) + "]";
-    if (!(std::isfinite(c.hz) && c.hz >= 0.0 && c.hz <= 0.5 * sample_rate_hz))
-      fail(f + ".hz: must be in [0, fs/2]");
-    if (!std::isfinite(c.eps_db)) fail(f + ".eps_db: must be finite");
-  }
+  for (std::size_t i = 0; i < constraints.size(); ++i)
+    validate_bound(constraints[i], sample_rate_hz,
+                   "BinomialLowpassSpec.constraints[" + std::to_string(i) + "]");
 }
 
 namespace {
@@ -174,7 +170,7 @@ QFilterDesign design_binomial_lowpass(const BinomialLowpassSpec& spec) {
   check.sample_rate_hz = spec.sample_rate_hz;
   check.delay = spec.delay;
   check.fir_order = spec.delay > 0 ? spec.delay - 1 : 0;
-  check.constraints = spec.constraints;
+  check.bounds = spec.constraints;
   verify_qfilter(check, d);
   return d;
 }

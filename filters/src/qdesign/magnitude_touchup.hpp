@@ -1,12 +1,13 @@
 #pragma once
-// Restoring the magnitude bounds (19) exactly after an interior-point solve.
+// Restoring the point bounds (19) (every SOC(3) frequency bound: |Q| and |1 - z^-m Q| alike)
+// exactly after an interior-point solve.
 //
 // The engine meets its residuals to 1e-8 relative to data of size 1, so a bound |Q| <= eps can be
 // missed by about 1e-10 in absolute terms: nothing at -50 dB, but 4e-5 of eps at -100 dB (the
-// IEEJ benchmark's DC bounds). Q(e^{jw}) = e^{jwm} (1 - F(e^{jw}) K(e^{jw})) is affine in the
-// taps, so a least-norm change of the free taps k_{m+1} .. k_{nk+1} (the ones (15) leaves free,
-// hence (15) still holds exactly) moves each violated value radially inside its bound and leaves
-// the others where they are.
+// IEEJ benchmark's DC bounds). Each bounded value (1 - F K for |Q|, F K for the sensitivity) is
+// affine in the taps, so a least-norm change of the free taps k_{m+1} .. k_{nk+1} (the ones (15)
+// leaves free, hence (15) still holds exactly) moves each violated value radially inside its bound
+// and leaves the others where they are.
 #include <Eigen/Core>
 
 #include "qshape/filters/qdesign/qfilter_spec.hpp"

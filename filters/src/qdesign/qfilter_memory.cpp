@@ -60,7 +60,7 @@ std::string human_bytes(double bytes) {
 double estimated_design_bytes(const QFilterSpec& spec, const QFilterSolveOptions& options) {
   const double fir_length = reduced_fir_factors(spec).fir_length;  // validates spec
   const double n = fir_length + 1.0;  // order of the reduced form's PSD block
-  const double p = static_cast<double>(spec.constraints.size());
+  const double p = static_cast<double>(spec.bounds.size());
   if (uses_diagonal_sum_route(options))
     return kDoubleBytes * (64.0 * n * n + 12.0 * p * n + 9.0 * p * p);
   const double variables = options.formulation == QFilterFormulation::p_form

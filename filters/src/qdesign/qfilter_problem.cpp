@@ -121,42 +121,20 @@ void add_brl_lmi(const BrlRealisation& real, const QFilterLayout& layout, Index 
   }
 }
 
-// (eps_i, Re(1 - F K), Im(1 - F K)) in SOC(3), with K(e^{jw}) = sum_j k_j e^{-j w j}. On the unit
-// circle |Q| = |z^m (1 - F K)| = |1 - F K|, so (19) is affine in theta.
-void add_magnitude_cone(const QFilterSpec& spec, const MagnitudeConstraint& mc, ConeRows& rows) {
-  const Index first = rows.add_rows(3);
-  const double nyquist = 0.5 * spec.sample_rate_hz;
-  const bool at_dc = mc.hz == 0.0;
-  const bool at_nyquist = mc.hz == nyquist;
-  const double w = 2.0 * std::numbers::pi * mc.hz / spec.sample_rate_hz;
-  // F_nf(e^{jw}); at DC and Nyquist evaluated at the real point z^-1 = +-1 so it is exactly real.
-  const std::complex<double> zinv = at_dc ? 1.0 : (at_nyquist ? -1.0 : std::polar(1.0, -w));
-  const std::complex<double> f =
-      spec.notch_numerator.evaluate(zinv) / spec.notch_denominator.evaluate(zinv);
-  rows.set_h(first, mc.eps());
-  rows.set_h(first + 1, 1.0);
-  for (int j = 0; j <= spec.fir_order; ++j) {
-    std::complex<double> phase;
-    if (at_dc) {
-      phase = 1.0;
-    } else if (at_nyquist) {
-      phase = (j % 2 == 0) ? 1.0 : -1.0;
-    } else {
-      phase = std::polar(1.0, -w * j);
-    }
-    const std::complex<double> coefficient = f * phase;  // d(F K)/d k_{j+1}
-    rows.add_tap(first + 1, j, coefficient.real());
-    rows.add_tap(first + 2, j, coefficient.imag());
-  }
-}
-
-// The cones (19), one per magnitude constraint and last in K, then the assembled G and h.
+// The cones of the frequency bounds (19), last in K, then the assembled G and h. A bound cone
+// is slack = constant + taps theta, so h = constant and G has -taps on the tap columns.
 void add_magnitude_cones_and_finish(const QFilterSpec& spec, ConeRows& rows, Index num_variables,
                                     QFilterConicProblem& out) {
   out.layout.first_magnitude_cone = static_cast<int>(out.problem.cones.size());
-  for (const MagnitudeConstraint& mc : spec.constraints) {
-    out.problem.cones.push_back({ConeKind::second_order, 3});
-    add_magnitude_cone(spec, mc, rows);
+  for (const FrequencyBound& bound : spec.bounds) {
+    for (const BoundCone& bc : bound_cones(bound, spec)) {
+      out.problem.cones.push_back(bc.cone);
+      const Index first = rows.add_rows(bc.cone.size());
+      for (Index r = 0; r < bc.cone.size(); ++r) {
+        rows.set_h(first + r, bc.constant(r));
+        for (Index j = 0; j < bc.taps.cols(); ++j) rows.add_tap(first + r, j, -bc.taps(r, j));
+      }
+    }
   }
   rows.finish(out.problem, num_variables);
   solver::validate(out.problem);

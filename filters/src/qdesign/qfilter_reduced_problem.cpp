@@ -97,41 +97,19 @@ void add_border_rows(const Eigen::MatrixXd& coefficients, RowCollector& rows) {
   }
 }
 
-// (eps, Re(1 - F K), Im(1 - F K)) in SOC(3), K = v' theta = v' M b with M = -T^+ J; as in the
-// P form, DC and Nyquist are evaluated at the real points z^-1 = +-1 so they are exactly real.
-void add_magnitude_cone(const QFilterSpec& spec, const MagnitudeConstraint& mc,
-                        const Eigen::MatrixXd& taps_from_border, RowCollector& rows,
-                        std::vector<double>& h) {
-  const double nyquist = 0.5 * spec.sample_rate_hz;
-  const bool at_dc = mc.hz == 0.0;
-  const bool at_nyquist = mc.hz == nyquist;
-  const double w = 2.0 * std::numbers::pi * mc.hz / spec.sample_rate_hz;
-  const std::complex<double> zinv = at_dc ? 1.0 : (at_nyquist ? -1.0 : std::polar(1.0, -w));
-  const std::complex<double> f =
-      spec.notch_numerator.evaluate(zinv) / spec.notch_denominator.evaluate(zinv);
-  const Index n_taps = taps_from_border.rows();
-  Eigen::VectorXcd v(n_taps);
-  for (Index j = 0; j < n_taps; ++j) {
-    if (at_dc) {
-      v(j) = 1.0;
-    } else if (at_nyquist) {
-      v(j) = (j % 2 == 0) ? 1.0 : -1.0;
-    } else {
-      v(j) = std::polar(1.0, -w * static_cast<double>(j));
+// The cones of one frequency bound: slack = constant + taps theta with theta = M b, so
+// h = constant and the border gets -(taps M).
+void add_bound_cones(const QFilterSpec& spec, const FrequencyBound& bound,
+                     const Eigen::MatrixXd& taps_from_border, RowCollector& rows,
+                     std::vector<double>& h, std::vector<solver::ConeSpec>& cones) {
+  for (const BoundCone& bc : bound_cones(bound, spec)) {
+    cones.push_back(bc.cone);
+    const Eigen::MatrixXd coefficient = bc.taps * taps_from_border;
+    for (Index r = 0; r < bc.cone.size(); ++r) {
+      const Index row = rows.add_row();
+      h.push_back(bc.constant(r));
+      for (Index j = 0; j < coefficient.cols(); ++j) rows.add_border(row, j, -coefficient(r, j));
     }
-  }
-  // d(F K)/d b = F v' M.
-  const Eigen::RowVectorXcd coefficient =
-      f * (v.transpose() * taps_from_border.cast<std::complex<double>>());
-  rows.add_row();  // t = eps: constant
-  const Index re_row = rows.add_row();
-  const Index im_row = rows.add_row();
-  h.push_back(mc.eps());
-  h.push_back(1.0);
-  h.push_back(0.0);
-  for (Index j = 0; j < coefficient.size(); ++j) {
-    rows.add_border(re_row, j, coefficient(j).real());
-    rows.add_border(im_row, j, coefficient(j).imag());
   }
 }
 
@@ -226,10 +204,8 @@ QFilterReducedProblem build_qfilter_reduced_problem(const QFilterSpec& spec) {
   problem.cones.push_back({ConeKind::psd, layout.order});
   for (Index k = 0; k < num_variables; ++k) g_rows.add(g_rows.add_row(), k, -1.0);
   layout.first_magnitude_cone = 1;
-  for (const MagnitudeConstraint& mc : spec.constraints) {
-    problem.cones.push_back({ConeKind::second_order, 3});
-    add_magnitude_cone(spec, mc, taps_from_border, g_rows, h);
-  }
+  for (const FrequencyBound& bound : spec.bounds)
+    add_bound_cones(spec, bound, taps_from_border, g_rows, h, problem.cones);
   problem.G = g_rows.matrix(num_variables);
   problem.h = Eigen::Map<const Eigen::VectorXd>(h.data(), static_cast<Index>(h.size()));
   solver::validate(problem);

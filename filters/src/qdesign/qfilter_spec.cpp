@@ -15,14 +15,6 @@ void require(bool ok, const std::string& message) {
 
 }  // namespace
 
-double MagnitudeConstraint::eps() const {
-  return std::pow(10.0, eps_db / 20.0);
-}
-
-std::vector<MagnitudeConstraint> paper_default_constraints(double sample_rate_hz) {
-  return {{0.0, -50.0}, {0.5 * sample_rate_hz, -50.0}};
-}
-
 QFilterSpec QFilterSpec::paper_notch(double sample_rate_hz, double center_hz, double alpha,
                                      int delay, int fir_order) {
   if (!(std::isfinite(sample_rate_hz) && sample_rate_hz > 0.0))
@@ -34,7 +26,7 @@ QFilterSpec QFilterSpec::paper_notch(double sample_rate_hz, double center_hz, do
   spec.notch_denominator = f.denominator();
   spec.delay = delay;
   spec.fir_order = fir_order;
-  spec.constraints = paper_default_constraints(sample_rate_hz);
+  spec.bounds = paper_default_bounds(sample_rate_hz);
   return spec;
 }
 
@@ -58,17 +50,8 @@ void QFilterSpec::validate() const {
   require(delay <= fir_order + 1, "delay: m = " + std::to_string(delay) +
                                       " exceeds fir_order + 1 = " + std::to_string(fir_order + 1) +
                                       ": causality (15) has m equations for nk + 1 taps");
-  const double nyquist = 0.5 * sample_rate_hz;
-  for (std::size_t i = 0; i < constraints.size(); ++i) {
-    const std::string field = "constraints[" + std::to_string(i) + "]";
-    const MagnitudeConstraint& c = constraints[i];
-    require(std::isfinite(c.hz), field + ".hz: not finite");
-    require(c.hz >= 0.0 && c.hz <= nyquist, field + ".hz: " + std::to_string(c.hz) +
-                                                " Hz is outside [0, fs/2] = [0, " +
-                                                std::to_string(nyquist) + "]");
-    require(!std::isnan(c.eps_db), field + ".eps_db: NaN");
-    require(std::isfinite(c.eps_db), field + ".eps_db: must be finite (eps = 10^(dB/20) > 0)");
-  }
+  for (std::size_t i = 0; i < bounds.size(); ++i)
+    validate_bound(bounds[i], sample_rate_hz, "QFilterSpec.bounds[" + std::to_string(i) + "]");
   require(notch_denominator[0] != 0.0, "notch_denominator[0]: must be nonzero");
   const TransferFunction f = notch_filter();
   // Margin 1e-7: a double root on the unit circle is computed with an error of about sqrt(eps).

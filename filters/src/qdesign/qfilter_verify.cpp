@@ -58,10 +58,9 @@ std::string infeasibility_message(const QFilterSpec& spec) {
   else
     s << "nk + 1 = " << spec.fir_order + 1 << " taps are ";
   s << "too few to meet ";
-  for (std::size_t i = 0; i < spec.constraints.size(); ++i) {
-    if (i > 0) s << (i + 1 == spec.constraints.size() ? " and " : ", ");
-    s << "|Q| <= " << format_number(spec.constraints[i].eps_db) << " dB at "
-      << spec.constraints[i].hz << " Hz (constraints[" << i << "])";
+  for (std::size_t i = 0; i < spec.bounds.size(); ++i) {
+    if (i > 0) s << (i + 1 == spec.bounds.size() ? " and " : ", ");
+    s << describe(spec.bounds[i]) << " (bounds[" << i << "])";
   }
   s << "; increase nk (find_smallest_feasible_fir_order) or relax the bounds";
   return s.str();
@@ -212,20 +211,14 @@ void verify_qfilter(const QFilterSpec& spec, QFilterDesign& design) {
   if (optimal_method && spec.objective != QFilterObjective::k_hinf)
     v.objective_check =
         outcome(std::abs(v.hinf_sensitivity_factor - design.gamma) <= 1e-6 * design.gamma);
-  // Magnitude constraints (19), from Q.
+  // The frequency bounds, each checked by its kind from Q.
   bool all_ok = true;
-  for (const MagnitudeConstraint& mc : spec.constraints) {
-    ConstraintCheck c;
-    c.hz = mc.hz;
-    c.limit_db = mc.eps_db;
-    const double w = 2.0 * std::numbers::pi * mc.hz / spec.sample_rate_hz;
-    const double mag = std::abs(design.q.evaluate(w));
-    c.achieved_db = 20.0 * std::log10(mag);
-    c.outcome = outcome(mag <= mc.eps() * (1.0 + 1e-6));
+  for (const FrequencyBound& bound : spec.bounds) {
+    ConstraintCheck c = check_bound(bound, spec, design.q);
     all_ok = all_ok && c.outcome == CheckOutcome::passed;
-    v.constraints.push_back(c);
+    v.constraints.push_back(std::move(c));
   }
-  v.constraints_check = spec.constraints.empty() ? CheckOutcome::not_applicable : outcome(all_ok);
+  v.constraints_check = spec.bounds.empty() ? CheckOutcome::not_applicable : outcome(all_ok);
   // Causality (15): the coefficients of z^0 .. z^-(m-1) of A_nf - B_nf K.
   if (has_taps) {
     const Polynomial x =

@@ -23,19 +23,19 @@ QFilterDesign design_causal_unique(const QFilterSpec& spec);
 //           z^0 .. z^-(m-1) of A(alpha z^-1) - A(z^-1) K vanish, i.e. (15) with nk = m - 1, so
 //           Q = z^m [A(alpha z^-1) - A(z^-1) K] / A(alpha z^-1) is causal.
 // Wherever A(e^{-jw}) = 0, z^-m Q = 1 exactly. `constraints` are checked, not imposed.
-QFilterDesign design_chen_tomizuka_bandpass(
-    const Polynomial& annihilator, double alpha, int delay, double sample_rate_hz,
-    const std::vector<MagnitudeConstraint>& constraints = {});
+QFilterDesign design_chen_tomizuka_bandpass(const Polynomial& annihilator, double alpha, int delay,
+                                            double sample_rate_hz,
+                                            const std::vector<FrequencyBound>& constraints = {});
 // The same for the single frequency of the paper's notch, A = 1 - 2 cos(w0) z^-1 + z^-2,
 // w0 = 2 pi center_hz / fs.
-QFilterDesign design_chen_tomizuka_bandpass(
-    double sample_rate_hz, double center_hz, double alpha, int delay,
-    const std::vector<MagnitudeConstraint>& constraints = {});
+QFilterDesign design_chen_tomizuka_bandpass(double sample_rate_hz, double center_hz, double alpha,
+                                            int delay,
+                                            const std::vector<FrequencyBound>& constraints = {});
 // The spec whose F_nf = A(z^-1)/A(alpha z^-1), with nk = max(m - 1, 0) (the spec the band-pass
 // design is verified against).
 QFilterSpec chen_tomizuka_spec(const Polynomial& annihilator, double alpha, int delay,
                                double sample_rate_hz,
-                               const std::vector<MagnitudeConstraint>& constraints = {});
+                               const std::vector<FrequencyBound>& constraints = {});
 
 // (c) Binomial low-pass Q of Umeno and Hori,
 //   Q(s) = sum_{k=0}^{r} C(N, k) (tau s)^k / (tau s + 1)^N,   0 <= r < N,
@@ -43,13 +43,13 @@ QFilterSpec chen_tomizuka_spec(const Polynomial& annihilator, double alpha, int 
 // (substituted into both polynomials, exact in the coefficients). `delay` is the m of the DOB
 // (1 - z^-m Q is the sensitivity factor reported in the verification).
 struct BinomialLowpassSpec {
-  double sample_rate_hz = 0.0;                   // > 0
-  int order = 3;                                 // N >= 1
-  int numerator_order = 0;                       // r, 0 <= r < N
-  double cutoff_hz = 0.0;                        // tau = 1 / (2 pi cutoff_hz); 0 < cutoff_hz < fs/2
-  int delay = 0;                                 // m >= 0
-  std::vector<MagnitudeConstraint> constraints;  // checked, not imposed
-  void validate() const;                         // std::invalid_argument naming the field
+  double sample_rate_hz = 0.0;              // > 0
+  int order = 3;                            // N >= 1
+  int numerator_order = 0;                  // r, 0 <= r < N
+  double cutoff_hz = 0.0;                   // tau = 1 / (2 pi cutoff_hz); 0 < cutoff_hz < fs/2
+  int delay = 0;                            // m >= 0
+  std::vector<FrequencyBound> constraints;  // checked, not imposed
+  void validate() const;                    // std::invalid_argument naming the field
 };
 // Q(s) as numerator and denominator in ascending powers of s.
 std::vector<double> binomial_lowpass_numerator_s(const BinomialLowpassSpec& spec);

@@ -60,11 +60,13 @@ std::string_view to_string(LmiCertificate certificate);
 enum class CheckOutcome { passed, failed, not_applicable };
 std::string_view to_string(CheckOutcome outcome);
 
+// The check of one frequency bound (frequency_bound.hpp), recomputed from the designed Q.
 struct ConstraintCheck {
+  std::string kind = "q";  // the bound's kind: "q" (|Q|) or "sensitivity" (|1 - z^-m Q|)
   double hz = 0.0;
-  double limit_db = 0.0;                                // eps_i in dB
-  double achieved_db = 0.0;                             // 20 log10 |Q(e^{j w_i})|
-  CheckOutcome outcome = CheckOutcome::not_applicable;  // |Q| <= eps_i (1 + 1e-6)
+  double limit_db = 0.0;                                // the bound in dB
+  double achieved_db = 0.0;                             // 20 log10 of the bounded magnitude
+  CheckOutcome outcome = CheckOutcome::not_applicable;  // magnitude <= bound (1 + 1e-6)
 };
 
 // Independent checks of a design: every number recomputed from the taps / Q, not taken from the

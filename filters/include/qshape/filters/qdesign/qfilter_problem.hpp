@@ -7,7 +7,8 @@
 //   subject to causality (15)                 -> equality rows (or substituted, see CausalityForm)
 //              -M(theta, gamma, P) in PSD       -> one PSD cone of order N + 2, the BRL LMI (18)
 //              P in PSD (optional)              -> LmiForm::p_form_with_positivity
-//              (eps_i, Re(1 - F K), Im(1 - F K)) in SOC(3) at every w_i   -> (19)
+//              the cones of every frequency bound (frequency_bound.hpp); for |Q| <= eps_i:
+//              (eps_i, Re(1 - F K), Im(1 - F K)) in SOC(3) at w_i        -> (19)
 //
 // M = [A'PA - P, A'PB, C'; B'PA, B'PB - gamma, D; C, D, -gamma] for the realisation (A, B, C, D)
 // of the system whose H-infinity norm is minimised (K, or K after F_nf, or K after W F_nf). A and
@@ -67,7 +68,7 @@ struct QFilterLayout {
   solver::Index p_order = 0;     // N
   int lmi_cone = 0;              // index in problem.cones of the BRL PSD cone
   int positivity_cone = -1;      // P >= 0 cone, or -1
-  int first_magnitude_cone = 0;  // constraints[i] is cone first_magnitude_cone + i
+  int first_magnitude_cone = 0;  // then the cones of bounds[0], bounds[1], ... in order
 };
 
 struct QFilterConicProblem {

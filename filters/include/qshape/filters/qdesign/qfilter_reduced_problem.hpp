@@ -38,7 +38,8 @@
 //                                        null space of the L x N convolution matrix C_beta
 //               next m rows:             causality (15) T theta = a_nf, theta = -T^+ J b
 //               cone 0:  X in PSD        (G = -I, h = 0)
-//               cones 1..: (eps_i, Re(1 - F_nf K), Im(1 - F_nf K)) in SOC(3) at w_i      (19)
+//               cones 1..: the frequency bounds' cones (frequency_bound.hpp), e.g. for |Q|
+//                                        (eps_i, Re(1 - F_nf K), Im(1 - F_nf K)) in SOC(3)  (19)
 //                                        with K = sum_j theta_j e^{-j w_i j}, theta = -T^+ J b,
 //                                        so these rows touch the border of X only.
 // T^+ = (C_beta' C_beta)^{-1} C_beta' is the fixed left inverse (theta = T^+ g exactly when g is in
@@ -71,7 +72,7 @@ struct QFilterReducedLayout {
   solver::Index causality_row_offset = 0;  // first causality row (count = delay m)
   solver::Index causality_rows = 0;
   int psd_cone = 0;              // X
-  int first_magnitude_cone = 1;  // constraints[i] is cone first_magnitude_cone + i
+  int first_magnitude_cone = 1;  // then the cones of bounds[0], bounds[1], ... in order
 
   // svec index of the border entry b_j = X(L, j), j = 0 .. L-1.
   solver::Index border_index(solver::Index j) const;

@@ -8,18 +8,11 @@
 #include <optional>
 #include <vector>
 
+#include "qshape/filters/qdesign/frequency_bound.hpp"
 #include "qshape/filters/systems/polynomial.hpp"
 #include "qshape/filters/systems/transfer_function.hpp"
 
 namespace qshape::filters {
-
-// |Q(e^{j 2 pi hz / fs})| <= 10^(eps_db / 20), one constraint (19) of the paper.
-struct MagnitudeConstraint {
-  double hz = 0.0;
-  double eps_db = 0.0;
-  // The linear bound 10^(eps_db/20).
-  double eps() const;
-};
 
 enum class QFilterObjective {
   k_hinf,                     // the paper: minimise ||K||_inf (via the bounded-real LMI (18))
@@ -37,23 +30,20 @@ enum class CausalityForm {
   substituted,    // the first m taps are fixed by (15) and removed from the variables
 };
 
-// The paper's default magnitude constraints: -50 dB at DC and at Nyquist.
-std::vector<MagnitudeConstraint> paper_default_constraints(double sample_rate_hz);
-
 struct QFilterSpec {
-  double sample_rate_hz = 0.0;                   // fs, > 0
-  Polynomial notch_numerator{1.0};               // B_nf(z^-1); B_nf[0] != 0 when delay >= 1
-  Polynomial notch_denominator{1.0};             // A_nf(z^-1); stable, A_nf[0] != 0
-  int delay = 0;                                 // m >= 0, m <= fir_order + 1
-  int fir_order = 0;                             // nk >= 0 (K has nk + 1 taps)
-  std::vector<MagnitudeConstraint> constraints;  // hz in [0, fs/2], finite eps_db
+  double sample_rate_hz = 0.0;         // fs, > 0
+  Polynomial notch_numerator{1.0};     // B_nf(z^-1); B_nf[0] != 0 when delay >= 1
+  Polynomial notch_denominator{1.0};   // A_nf(z^-1); stable, A_nf[0] != 0
+  int delay = 0;                       // m >= 0, m <= fir_order + 1
+  int fir_order = 0;                   // nk >= 0 (K has nk + 1 taps)
+  std::vector<FrequencyBound> bounds;  // the frequency specifications (19) and others
   QFilterObjective objective = QFilterObjective::k_hinf;
   std::optional<TransferFunction> weight;  // W, only for weighted_sensitivity_hinf; stable
   LmiForm lmi_form = LmiForm::p_form;
   CausalityForm causality = CausalityForm::equality_rows;
 
   // The paper's notch F_nf = (1 - 2 cos w0 z^-1 + z^-2)/(1 - 2 alpha cos w0 z^-1 + alpha^2 z^-2),
-  // w0 = 2 pi f0 / fs, and paper_default_constraints(fs).
+  // w0 = 2 pi f0 / fs, and paper_default_bounds(fs).
   static QFilterSpec paper_notch(double sample_rate_hz, double center_hz, double alpha, int delay,
                                  int fir_order);
   // Same with alpha = 1 - pi bw / fs.
@@ -64,8 +54,8 @@ struct QFilterSpec {
   TransferFunction notch_filter() const;  // F_nf = B_nf / A_nf with sample time 1/fs
 
   // Throws std::invalid_argument naming the field: sample_rate_hz (non-finite or <= 0), delay
-  // (< 0 or > fir_order + 1), fir_order (< 0), constraints[i].hz (non-finite or outside
-  // [0, fs/2]), constraints[i].eps_db (NaN or infinite: eps <= 0 or unbounded),
+  // (< 0 or > fir_order + 1), fir_order (< 0), bounds[i] (by its kind's validate, e.g.
+  // bounds[i].hz outside [0, fs/2], bounds[i].limit_db NaN or infinite),
   // notch_denominator (A_nf[0] == 0 or unstable), notch_numerator (B_nf[0] == 0 with delay >= 1,
   // which leaves (15) without solution), weight (missing, unstable, wrong sample time, or given
   // for another objective).

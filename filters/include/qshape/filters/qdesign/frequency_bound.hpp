@@ -1,0 +1,123 @@
+#pragma once
+// Frequency specifications of a Q filter: the bounds a design must meet besides causality (15).
+//
+// Design: value semantics, a std::variant of plain kind structs. Each kind is a small aggregate
+// whose member functions own everything the kind means (its cones in terms of the taps, its check
+// after the design, its validation and its text form); the free functions below dispatch with
+// std::visit, and the FrequencyBoundKind concept makes a kind that forgets a member fail to
+// compile (checked in frequency_bound.cpp). Adding a kind = its struct here, one .cpp with its
+// members, one line in the variant and one line in the parser table (frequency_bound.cpp).
+#include <complex>
+#include <concepts>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "qshape/solver/problem.hpp"
+
+namespace qshape::filters {
+
+struct QFilterSpec;
+struct ConstraintCheck;
+class TransferFunction;
+
+// One cone of a bound, affine in the full tap vector theta = (k_1 .. k_{nk+1}):
+//   slack = constant + taps * theta  in  cone.
+// Both formulations map theta to their own variables (qfilter_problem.cpp: theta directly;
+// qfilter_reduced_problem.cpp: theta = M b). A kind that needs auxiliary variables (the
+// sums-of-squares Gram matrices of band bounds) will extend this struct with their coefficients.
+struct BoundCone {
+  solver::ConeSpec cone;
+  Eigen::VectorXd constant;
+  Eigen::MatrixXd taps;  // cone.size() x (nk + 1)
+};
+
+// |Q(e^{jw})| <= 10^(limit_db/20) at w = 2 pi hz / fs, constraint (19) of the paper. On the unit
+// circle |Q| = |z^-m Q| = |1 - F_nf K|, one SOC(3) affine in the taps. Text "q:HZ:DB" or "HZ:DB".
+struct QPointBound {
+  static constexpr std::string_view kind = "q";
+  double hz = 0.0;
+  double limit_db = 0.0;
+
+  double limit() const;  // 10^(limit_db / 20)
+  std::vector<BoundCone> cones(const QFilterSpec& spec) const;
+  // |Q| from the designed Q, passed when <= limit (1 + 1e-6).
+  ConstraintCheck check(const QFilterSpec& spec, const TransferFunction& q) const;
+  void validate(double sample_rate_hz, const std::string& field) const;
+  std::string to_string() const;
+  std::string describe() const;  // for messages: "|Q| <= -50 dB at 0 Hz"
+  static QPointBound from_fields(const std::vector<std::string>& fields);
+};
+
+// |1 - z^-m Q(e^{jw})| = |F_nf K| <= 10^(limit_db/20): the sensitivity factor at one frequency,
+// one SOC(3) affine in the taps. Text "sensitivity:HZ:DB".
+struct SensitivityPointBound {
+  static constexpr std::string_view kind = "sensitivity";
+  double hz = 0.0;
+  double limit_db = 0.0;
+
+  double limit() const;
+  std::vector<BoundCone> cones(const QFilterSpec& spec) const;
+  // |1 - e^{-jwm} Q(e^{jw})| from the designed Q, passed when <= limit (1 + 1e-6).
+  ConstraintCheck check(const QFilterSpec& spec, const TransferFunction& q) const;
+  void validate(double sample_rate_hz, const std::string& field) const;
+  std::string to_string() const;
+  std::string describe() const;
+  static SensitivityPointBound from_fields(const std::vector<std::string>& fields);
+};
+
+using FrequencyBound = std::variant<QPointBound, SensitivityPointBound>;
+
+template <class K>
+concept FrequencyBoundKind = requires(const K& k, const QFilterSpec& spec,
+                                      const TransferFunction& q, double fs,
+                                      const std::string& field,
+                                      const std::vector<std::string>& fields) {
+  { K::kind } -> std::convertible_to<std::string_view>;
+  { k.cones(spec) } -> std::same_as<std::vector<BoundCone>>;
+  { k.check(spec, q) } -> std::same_as<ConstraintCheck>;
+  { k.validate(fs, field) } -> std::same_as<void>;
+  { k.to_string() } -> std::same_as<std::string>;
+  { k.describe() } -> std::same_as<std::string>;
+  { K::from_fields(fields) } -> std::same_as<K>;
+};
+
+// Dispatch over the variant.
+std::string_view kind_of(const FrequencyBound& bound);
+std::vector<BoundCone> bound_cones(const FrequencyBound& bound, const QFilterSpec& spec);
+ConstraintCheck check_bound(const FrequencyBound& bound, const QFilterSpec& spec,
+                            const TransferFunction& q);
+// Throws std::invalid_argument naming `field` (e.g. "QFilterSpec.bounds[2].hz: ...").
+void validate_bound(const FrequencyBound& bound, double sample_rate_hz, const std::string& field);
+std::string to_string(const FrequencyBound& bound);  // "q:3000:-20", parse_frequency_bound's form
+std::string describe(const FrequencyBound& bound);
+
+// The one text parser (command line, case-study configs, sweep files): "KIND:HZ:DB" with KIND
+// one of q, sensitivity; a bare "HZ:DB" means "q:HZ:DB". Throws std::invalid_argument saying what
+// is wrong (the caller prefixes the file and line or the field).
+FrequencyBound parse_frequency_bound(std::string_view text);
+// The kinds the parser knows, for help texts: "q, sensitivity".
+std::string frequency_bound_kinds();
+
+// The paper's default bounds: |Q| <= -50 dB at DC and at Nyquist.
+std::vector<FrequencyBound> paper_default_bounds(double sample_rate_hz);
+
+namespace detail {
+// z^-1 at a bound frequency, exactly +-1 at DC and Nyquist so those rows are exactly real.
+std::complex<double> unit_point(const QFilterSpec& spec, double hz);
+// The point cone |alpha + beta' theta| <= level as SOC(3) rows (level, Re, Im).
+BoundCone point_cone(double level, std::complex<double> alpha, const Eigen::VectorXcd& beta);
+// d(F_nf K)/d theta at z^-1: F_nf(z^-1) z^-j, j = 0..nk.
+Eigen::VectorXcd notch_times_tap_phases(const QFilterSpec& spec, double hz);
+// The point fields "HZ", "DB" of a point kind; `what` names the kind in errors.
+void parse_point_fields(const std::vector<std::string>& fields, std::string_view what, double& hz,
+                        double& db);
+// Shortest text that reads back to the same double.
+std::string format_bound_number(double v);
+void validate_point(double hz, double limit_db, double sample_rate_hz, const std::string& field);
+}  // namespace detail
+
+}  // namespace qshape::filters
