@@ -115,6 +115,8 @@ if(QSHAPE_BUILD_EXPERIMENTS)
             experiments/src/sweep/experiment_descriptors.cpp
             experiments/src/sweep/run_parameters.cpp experiments/src/config/case_study_config.cpp
     LIBRARIES fmt::fmt)
-  # The |Q| bounds of `qshape qfilter`: --constraint HZ:DB and the hz,db CSV of --constraints.
-  qshape_add_fuzzer(constraints SOURCES experiments/src/commands/constraint_input.cpp)
+  # The frequency bounds of `qshape qfilter`: --constraint [KIND:]HZ:DB and the CSV of
+  # --constraints, with the kinds' parser (filters/src/qdesign/frequency_bound_text.cpp).
+  qshape_add_fuzzer(constraints SOURCES experiments/src/commands/constraint_input.cpp
+            filters/src/qdesign/frequency_bound_text.cpp)
 endif()

@@ -42,10 +42,4 @@ std::string QPointBound::describe() const {
          detail::format_bound_number(hz) + " Hz";
 }
 
-QPointBound QPointBound::from_fields(const std::vector<std::string>& fields) {
-  QPointBound b;
-  detail::parse_point_fields(fields, "[q:]", b.hz, b.limit_db);
-  return b;
-}
-
 }  // namespace qshape::filters

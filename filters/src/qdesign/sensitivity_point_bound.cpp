@@ -47,10 +47,4 @@ std::string SensitivityPointBound::describe() const {
          detail::format_bound_number(hz) + " Hz";
 }
 
-SensitivityPointBound SensitivityPointBound::from_fields(const std::vector<std::string>& fields) {
-  SensitivityPointBound b;
-  detail::parse_point_fields(fields, "sensitivity:", b.hz, b.limit_db);
-  return b;
-}
-
 }  // namespace qshape::filters

@@ -35,6 +35,14 @@ struct BoundCone {
   Eigen::MatrixXd taps;  // cone.size() x (nk + 1)
 };
 
+namespace detail {
+// The fields "HZ", "DB" of a point kind's text (after its "KIND:"), both finite numbers; `what`
+// names the form in errors. In frequency_bound_text.cpp with the parser, which depends on nothing
+// but the standard library (the constraints fuzzer links it alone).
+void parse_point_fields(const std::vector<std::string>& fields, std::string_view what, double& hz,
+                        double& db);
+}  // namespace detail
+
 // |Q(e^{jw})| <= 10^(limit_db/20) at w = 2 pi hz / fs, constraint (19) of the paper. On the unit
 // circle |Q| = |z^-m Q| = |1 - F_nf K|, one SOC(3) affine in the taps. Text "q:HZ:DB" or "HZ:DB".
 struct QPointBound {
@@ -49,7 +57,12 @@ struct QPointBound {
   void validate(double sample_rate_hz, const std::string& field) const;
   std::string to_string() const;
   std::string describe() const;  // for messages: "|Q| <= -50 dB at 0 Hz"
-  static QPointBound from_fields(const std::vector<std::string>& fields);
+  // The fields after "q:" (inline: the parser needs no design code).
+  static QPointBound from_fields(const std::vector<std::string>& fields) {
+    QPointBound b;
+    detail::parse_point_fields(fields, "[q:]", b.hz, b.limit_db);
+    return b;
+  }
 };
 
 // |1 - z^-m Q(e^{jw})| = |F_nf K| <= 10^(limit_db/20): the sensitivity factor at one frequency,
@@ -66,7 +79,11 @@ struct SensitivityPointBound {
   void validate(double sample_rate_hz, const std::string& field) const;
   std::string to_string() const;
   std::string describe() const;
-  static SensitivityPointBound from_fields(const std::vector<std::string>& fields);
+  static SensitivityPointBound from_fields(const std::vector<std::string>& fields) {
+    SensitivityPointBound b;
+    detail::parse_point_fields(fields, "sensitivity:", b.hz, b.limit_db);
+    return b;
+  }
 };
 
 using FrequencyBound = std::variant<QPointBound, SensitivityPointBound>;
@@ -112,9 +129,6 @@ std::complex<double> unit_point(const QFilterSpec& spec, double hz);
 BoundCone point_cone(double level, std::complex<double> alpha, const Eigen::VectorXcd& beta);
 // d(F_nf K)/d theta at z^-1: F_nf(z^-1) z^-j, j = 0..nk.
 Eigen::VectorXcd notch_times_tap_phases(const QFilterSpec& spec, double hz);
-// The point fields "HZ", "DB" of a point kind; `what` names the kind in errors.
-void parse_point_fields(const std::vector<std::string>& fields, std::string_view what, double& hz,
-                        double& db);
 // Shortest text that reads back to the same double.
 std::string format_bound_number(double v);
 void validate_point(double hz, double limit_db, double sample_rate_hz, const std::string& field);
