@@ -48,7 +48,8 @@ std::vector<qs::ConicProblem> build_points(const ResolveOptions& o) {
     const double level = -60.0 + 20.0 * k / (o.points - 1);
     auto spec =
         qshape::filters::QFilterSpec::paper_notch(26400.0, 1000.0, 0.952400111309246, 2, o.nk);
-    spec.constraints = {{0.0, level}, {13200.0, -50.0}};
+    spec.bounds = {qshape::filters::QPointBound{0.0, level},
+                   qshape::filters::QPointBound{13200.0, -50.0}};
     out.push_back(qshape::filters::build_qfilter_reduced_problem(spec).problem);
   }
   return out;

@@ -13,7 +13,8 @@ namespace {
 
 qshape::solver::ConicProblem point(double dc_db) {
   auto spec = qshape::filters::QFilterSpec::paper_notch(26400.0, 1000.0, 0.952400111309246, 2, 16);
-  spec.constraints = {{0.0, dc_db}, {13200.0, -50.0}};
+  spec.bounds = {qshape::filters::QPointBound{0.0, dc_db},
+                 qshape::filters::QPointBound{13200.0, -50.0}};
   return qshape::filters::build_qfilter_reduced_problem(spec).problem;
 }
 

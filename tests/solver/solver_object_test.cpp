@@ -153,7 +153,8 @@ TEST_CASE("Solver re-solves a Q-filter bound sweep exactly as cold solves", "[so
   auto problem_at = [](double level_db) {
     auto spec =
         qshape::filters::QFilterSpec::paper_notch(26400.0, 1000.0, 0.952400111309246, 2, 12);
-    spec.constraints = {{0.0, level_db}, {13200.0, -50.0}};
+    spec.bounds = {qshape::filters::QPointBound{0.0, level_db},
+                   qshape::filters::QPointBound{13200.0, -50.0}};
     return qshape::filters::build_qfilter_reduced_problem(spec).problem;
   };
   const ConicProblem first = problem_at(-60.0);

@@ -76,7 +76,7 @@ TEST_CASE("a Q-filter solver cache reuses the set-up for one shape and designs a
   for (double dc_db : {-60.0, -50.0, -40.0}) {
     INFO("dc " << dc_db << " dB");
     qf::QFilterSpec spec = qf::QFilterSpec::paper_notch(26400.0, 1000.0, 0.952400111309246, 2, 16);
-    spec.constraints = {{0.0, dc_db}, {13200.0, -50.0}};
+    spec.bounds = {qf::QPointBound{0.0, dc_db}, qf::QPointBound{13200.0, -50.0}};
     const qf::QFilterDesign cold = qf::design_optimal_qfilter(spec);
     const qf::QFilterDesign warm = qf::design_optimal_qfilter(spec, cache);
     CHECK(cold.status == qf::QFilterStatus::optimal);
