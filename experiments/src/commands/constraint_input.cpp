@@ -1,8 +1,6 @@
 #include "commands/constraint_input.hpp"
 
-#include <algorithm>
 #include <cctype>
-#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -10,22 +8,6 @@ namespace qshape::cli {
 namespace {
 
 using filters::FrequencyBound;
-
-// A whole field as a finite double (a NaN or infinite bound has no meaning).
-double parse_number(const std::string& text, const std::string& what) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    throw std::invalid_argument(what + ": '" + text + "' is not a number");
-  }
-  while (used < text.size() && std::isspace(static_cast<unsigned char>(text[used]))) ++used;
-  if (used != text.size()) throw std::invalid_argument(what + ": '" + text + "' is not a number");
-  if (!std::isfinite(v))
-    throw std::invalid_argument(what + ": '" + text + "' is not a finite number");
-  return v;
-}
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -64,24 +46,19 @@ std::vector<FrequencyBound> parse_constraints_csv(std::istream& in, const std::s
     if (comma == std::string::npos ||
         (comma2 != std::string::npos && t.find(',', comma2 + 1) != std::string::npos))
       throw std::invalid_argument(where + ": expected 'hz,db' or 'kind,hz,db', got '" + t + "'");
-    if (comma2 != std::string::npos) {  // kind,hz,db: the text form KIND:HZ:DB
-      std::string text = t;
-      std::replace(text.begin(), text.end(), ',', ':');
-      if (out.empty() &&
-          is_header(trim(t.substr(comma + 1, comma2 - comma - 1)), trim(t.substr(comma2 + 1))))
-        continue;
-      try {
-        out.push_back(filters::parse_frequency_bound(text));
-      } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(where + ": " + e.what());
-      }
-      sources.push_back("--constraints " + where);
-      continue;
+    // Both row forms go through the one text parser: "kind,hz,db" as KIND:HZ:DB and "hz,db" as
+    // q:HZ:DB; a first row "hz,db" or "kind,hz,db" is a header.
+    const bool has_kind = comma2 != std::string::npos;
+    const std::string hz =
+        trim(has_kind ? t.substr(comma + 1, comma2 - comma - 1) : t.substr(0, comma));
+    const std::string db = trim(t.substr((has_kind ? comma2 : comma) + 1));
+    if (out.empty() && is_header(hz, db)) continue;
+    const std::string kind = has_kind ? trim(t.substr(0, comma)) : std::string("q");
+    try {
+      out.push_back(filters::parse_frequency_bound(kind + ":" + hz + ":" + db));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(where + ": " + e.what());
     }
-    const std::string a = trim(t.substr(0, comma)), b = trim(t.substr(comma + 1));
-    if (out.empty() && is_header(a, b)) continue;
-    out.push_back(
-        filters::QPointBound{parse_number(a, where + ": hz"), parse_number(b, where + ": db")});
     sources.push_back("--constraints " + where);
   }
   if (out.empty()) throw std::invalid_argument("--constraints " + source + ": no constraints");
