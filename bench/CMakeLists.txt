@@ -3,7 +3,8 @@
 find_package(CLI11 CONFIG REQUIRED)  # also found by QshapeDependencies when experiments are built
 
 add_library(qshape_bench_support STATIC support/process_timer.cpp support/external_sdp_solver.cpp
-                                       support/blas_context.cpp support/allocator_context.cpp)
+                                       support/blas_context.cpp support/allocator_context.cpp
+                                       support/benchmark_start.cpp)
 target_include_directories(qshape_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(qshape_bench_support PRIVATE qshape_solver benchmark::benchmark)
 qshape_set_warnings(qshape_bench_support)

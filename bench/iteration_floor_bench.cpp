@@ -42,8 +42,7 @@
 #include "qshape/filters/qdesign/qfilter_spec.hpp"
 #include "qshape/solver/solve.hpp"
 #include "structured/diagonal_sum_gram.hpp"
-#include "support/allocator_context.hpp"
-#include "support/blas_context.hpp"
+#include "support/benchmark_start.hpp"
 #include "support/process_timer.hpp"
 
 namespace {
@@ -249,13 +248,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::vector<std::string> rest = app.remaining();
-  std::vector<char*> bench_args{argv[0]};
-  for (auto& arg : rest) bench_args.push_back(arg.data());
-  int count = static_cast<int>(bench_args.size());
-  benchmark::Initialize(&count, bench_args.data());
-  qshape::bench::tune_allocator_and_add_context();
-  qshape::bench::add_blas_context();
-  if (benchmark::ReportUnrecognizedArguments(count, bench_args.data())) return 2;
+  if (!qshape::bench::start_benchmarks(argv[0], rest)) return 2;
   KernelTimes times;
   register_benchmarks(options, &times);
   benchmark::RunSpecifiedBenchmarks();

@@ -58,8 +58,7 @@
 #include "qshape/filters/systems/elementary_filters.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
 #include "qshape/solver/solve.hpp"
-#include "support/allocator_context.hpp"
-#include "support/blas_context.hpp"
+#include "support/benchmark_start.hpp"
 #include "support/external_sdp_solver.hpp"
 #include "support/process_timer.hpp"
 
@@ -457,13 +456,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::vector<std::string> rest = app.remaining();
-  std::vector<char*> bench_args{argv[0]};
-  for (auto& arg : rest) bench_args.push_back(arg.data());
-  int count = static_cast<int>(bench_args.size());
-  benchmark::Initialize(&count, bench_args.data());
-  qshape::bench::tune_allocator_and_add_context();
-  qshape::bench::add_blas_context();
-  if (benchmark::ReportUnrecognizedArguments(count, bench_args.data())) return 2;
+  if (!qshape::bench::start_benchmarks(argv[0], rest)) return 2;
   try {
     register_sweep(options);
     register_bounds_sweep(options);

@@ -29,8 +29,7 @@
 #include "qshape/filters/qdesign/qfilter_spec.hpp"
 #include "qshape/solver/solve.hpp"
 #include "qshape/solver/solver.hpp"
-#include "support/allocator_context.hpp"
-#include "support/blas_context.hpp"
+#include "support/benchmark_start.hpp"
 #include "support/process_timer.hpp"
 
 namespace qs = qshape::solver;
@@ -183,12 +182,7 @@ int main(int argc, char** argv) {
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
   std::vector<std::string> rest = app.remaining();
-  std::vector<char*> bench_args{argv[0]};
-  for (std::string& s : rest) bench_args.push_back(s.data());
-  int count = static_cast<int>(bench_args.size());
-  benchmark::Initialize(&count, bench_args.data());
-  qshape::bench::tune_allocator_and_add_context();
-  qshape::bench::add_blas_context();
+  if (!qshape::bench::start_benchmarks(argv[0], rest)) return 2;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -22,8 +22,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
-#include "support/allocator_context.hpp"
-#include "support/blas_context.hpp"
+#include "support/benchmark_start.hpp"
 #include "sweep/point_evaluator.hpp"
 #include "sweep/sweep_runner.hpp"
 #include "sweep/sweep_spec.hpp"
@@ -103,12 +102,7 @@ int main(int argc, char** argv) {
         ->Iterations(1);
   }
   std::vector<std::string> rest = app.remaining();
-  std::vector<char*> bench_args{argv[0]};
-  for (std::string& s : rest) bench_args.push_back(s.data());
-  int count = static_cast<int>(bench_args.size());
-  benchmark::Initialize(&count, bench_args.data());
-  qshape::bench::tune_allocator_and_add_context();
-  qshape::bench::add_blas_context();
+  if (!qshape::bench::start_benchmarks(argv[0], rest)) return 2;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   fs::remove_all(options.work_dir);
