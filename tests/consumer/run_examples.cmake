@@ -9,12 +9,7 @@
 # Inputs: PREFIX, EXAMPLES_DIR, WORK_DIR, SHARED_DIR, CLOSE_TO (tests/consumer/close_to.cpp),
 # CXX_COMPILER, COMPILER_LAUNCHER (may be empty), CONSUMER_FLAGS (sanitizer flags or empty).
 file(REMOVE_RECURSE ${WORK_DIR})
-function(run_step)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "step failed (${rc}): ${ARGN}\n${out}\n${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
 function(require_close what value reference tolerance)
   execute_process(COMMAND ${CLOSE_TO} ${value} ${reference} ${tolerance} RESULT_VARIABLE rc
                   OUTPUT_VARIABLE out ERROR_VARIABLE err)
