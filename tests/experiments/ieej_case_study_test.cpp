@@ -78,7 +78,7 @@ int line_of(const std::string& text, const std::string& needle) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
 }
 
-std::filesystem::path fresh_directory(const std::string& name) {
+std::filesystem::path fresh_ieej_directory(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("qshape-ieej-test-" + name);
   std::filesystem::remove_all(dir);
   return dir;
@@ -110,7 +110,7 @@ TEST_CASE("the shipped IEEJ config describes the benchmark case", "[ieej][config
 }
 
 TEST_CASE("the shortened IEEJ case reproduces the reported 9-case table", "[ieej][case_study]") {
-  const auto dir = fresh_directory("run");
+  const auto dir = fresh_ieej_directory("run");
   const qe::CaseStudyConfig config = qe::parse_case_study_config(shortened_text(), "short.toml");
   int progress_calls = 0;
   const qe::IeejCaseStudySummary s = qe::run_ieej_case_study(
@@ -267,7 +267,7 @@ TEST_CASE("IEEJ config errors name the key and the line", "[ieej][config]") {
 }
 
 TEST_CASE("IEEJ run-time config errors name the key, with nothing written", "[ieej][config]") {
-  const auto dir = fresh_directory("bad-keys");
+  const auto dir = fresh_ieej_directory("bad-keys");
   const std::string text = shortened_text();
   SECTION("an unknown case") {
     const std::string t = with_value(text, "ieej", "cases", "[\"RT\", \"XT\"]");
@@ -298,7 +298,7 @@ TEST_CASE("IEEJ run-time config errors name the key, with nothing written", "[ie
 
 TEST_CASE("an infeasible IEEJ Q specification names the key and the smallest feasible n_k",
           "[ieej][case_study]") {
-  const auto dir = fresh_directory("infeasible");
+  const auto dir = fresh_ieej_directory("infeasible");
   const std::string t = with_value(shortened_text(), "q2", "n_k", "0");
   const std::string what = error_of_run(t, dir);
   CHECK_THAT(what, Catch::StartsWith("ieej-short.toml:" + std::to_string(line_of(t, "n_k = 0")) +
@@ -313,7 +313,7 @@ TEST_CASE("an unstable IEEJ design names the Q keys and what to change", "[ieej]
   // A VCM DDOB passband of 2 kHz reaches past the band where P̂1 holds (3 kHz): with the
   // benchmark's RT plant the loop is unstable, although Theorem 1 (P = P̂) is satisfied. The
   // nominal case alone is run: the design and its check need no other case.
-  const auto dir = fresh_directory("unstable");
+  const auto dir = fresh_ieej_directory("unstable");
   std::string t = with_value(shortened_text(), "q1", "bandwidth_hz", "2000.0");
   t = with_value(t, "ieej", "cases", "[\"RT\"]");
   const std::string what = error_of_run(t, dir);
@@ -334,7 +334,7 @@ TEST_CASE("an unstable IEEJ design names the Q keys and what to change", "[ieej]
 TEST_CASE("an IEEJ run that fails while writing says what was written", "[ieej][case_study]") {
   // A directory where the second table goes makes its atomic rename fail after the first table
   // was written.
-  const auto dir = fresh_directory("half-written");
+  const auto dir = fresh_ieej_directory("half-written");
   std::filesystem::create_directories(dir / "ieej_three_sigma.csv");
   std::string t = with_value(shortened_text(), "output", "figures", "false");
   t = with_value(t, "ieej", "cases", "[\"RT\"]");

@@ -21,8 +21,8 @@ using namespace qshape::filters;
 
 namespace {
 
-constexpr double pi = std::numbers::pi;
-constexpr double ts = 1e-4;
+using std::numbers::pi;
+constexpr double hinf_ts = 1e-4;
 
 double magnitude(const TransferFunction& h, double w) {
   return std::abs(h.evaluate(w));
@@ -129,7 +129,7 @@ void check_routes(const TransferFunction& h, Worst& worst) {
   CHECK(vs_grid <= 1e-6);
   CHECK(r.peak_frequency >= 0.0);
   CHECK(r.peak_frequency <= pi);
-  CHECK(r.peak_frequency_hz == Approx(r.peak_frequency / (2.0 * pi * ts)));
+  CHECK(r.peak_frequency_hz == Approx(r.peak_frequency / (2.0 * pi * hinf_ts)));
   // The state-space route (LAPACK's QZ) must succeed on every model; a throw fails the check and
   // the remaining models still run.
   HinfResult s;
@@ -200,7 +200,7 @@ TEST_CASE("SISO H-infinity: transfer-function route = state-space route = dense 
       zeros[1] = std::conj(z);
     }
     const Polynomial num = Polynomial::from_roots(zeros, log_uniform(rng, 1e-6, 1e6));
-    check_routes(TransferFunction(num, den, ts), worst);
+    check_routes(TransferFunction(num, den, hinf_ts), worst);
   }
   report("random IIR", worst);
   CHECK(worst.compared == 200);
@@ -226,7 +226,7 @@ TEST_CASE("SISO H-infinity: transfer-function route = state-space route = dense 
     for (int i = 0; i < taps; ++i) {
       b[static_cast<std::size_t>(i)] = gain * unit(rng) * std::pow(decay, std::abs(i - taps / 2));
     }
-    check_routes(TransferFunction(b, {1.0}, ts), worst);
+    check_routes(TransferFunction(b, {1.0}, hinf_ts), worst);
   }
   report("random FIR", worst);
   CHECK(worst.compared == static_cast<int>(lengths.size()));
@@ -239,11 +239,11 @@ TEST_CASE("SISO H-infinity: hard cases agree with the state-space route and the 
     const std::complex<double> p1 = std::polar(0.9999, 0.3), p2 = std::polar(0.9999, 1.1);
     const Polynomial den = Polynomial::from_roots({p1, std::conj(p1), p2, std::conj(p2)});
     const std::complex<double> z = std::polar(1.0, 0.7);
-    check_routes(TransferFunction(Polynomial::from_roots({z, std::conj(z)}), den, ts), worst);
+    check_routes(TransferFunction(Polynomial::from_roots({z, std::conj(z)}), den, hinf_ts), worst);
     // The notch of the Q design times a resonance.
-    const TransferFunction f = notch(1000.0, 0.999, ts);
+    const TransferFunction f = notch(1000.0, 0.999, hinf_ts);
     check_routes(f, worst);
-    check_routes(f * TransferFunction(Polynomial({1.0}), den, ts), worst);
+    check_routes(f * TransferFunction(Polynomial({1.0}), den, hinf_ts), worst);
   }
   SECTION("F_nf K with K an FIR of 33 taps (the n_k = 32 sweeps)") {
     std::vector<double> k(33);
@@ -254,9 +254,9 @@ TEST_CASE("SISO H-infinity: hard cases agree with the state-space route and the 
     }
     for (double& c : k) c = -c;
     k[16] += 1.0;
-    const TransferFunction fir(k, {1.0}, ts);
+    const TransferFunction fir(k, {1.0}, hinf_ts);
     check_routes(fir, worst);
-    check_routes(notch(1200.0, 0.95, ts) * fir, worst);
+    check_routes(notch(1200.0, 0.95, hinf_ts) * fir, worst);
   }
   SECTION("high order: n = 40 IIR with resonances, 256-tap FIR") {
     std::vector<std::complex<double>> poles;
@@ -265,21 +265,23 @@ TEST_CASE("SISO H-infinity: hard cases agree with the state-space route and the 
       poles.push_back(p);
       poles.push_back(std::conj(p));
     }
-    check_routes(TransferFunction(Polynomial({1.0, 0.5, 0.25}), Polynomial::from_roots(poles), ts),
-                 worst);
+    check_routes(
+        TransferFunction(Polynomial({1.0, 0.5, 0.25}), Polynomial::from_roots(poles), hinf_ts),
+        worst);
     std::vector<double> b(256);
     for (std::size_t i = 0; i < b.size(); ++i)
       b[i] = std::cos(0.05 * static_cast<double>(i)) / (1.0 + i);
-    check_routes(TransferFunction(b, {1.0}, ts), worst);
+    check_routes(TransferFunction(b, {1.0}, hinf_ts), worst);
   }
   SECTION("numerator degree above and below the denominator's, leading D coefficient != 1") {
-    check_routes(TransferFunction({0.3, -0.2, 0.5, 0.1, -0.4}, {2.5, -1.0}, ts), worst);
-    check_routes(TransferFunction({0.0, 0.0, 3.0}, {4.0, -6.0, 3.2, -0.7}, ts), worst);
+    check_routes(TransferFunction({0.3, -0.2, 0.5, 0.1, -0.4}, {2.5, -1.0}, hinf_ts), worst);
+    check_routes(TransferFunction({0.0, 0.0, 3.0}, {4.0, -6.0, 3.2, -0.7}, hinf_ts), worst);
   }
   SECTION("constant |H|: gain, pure delay, all-pass") {
     for (const TransferFunction& h :
-         {TransferFunction::gain(-2.5, ts), TransferFunction::delay(1, ts),
-          TransferFunction::delay(7, ts), TransferFunction({-0.6, 1.0}, {1.0, -0.6}, ts)}) {
+         {TransferFunction::gain(-2.5, hinf_ts), TransferFunction::delay(1, hinf_ts),
+          TransferFunction::delay(7, hinf_ts),
+          TransferFunction({-0.6, 1.0}, {1.0, -0.6}, hinf_ts)}) {
       const HinfResult r = hinf_norm(h);
       const double expected = std::abs(h.evaluate(0.3));
       CHECK(r.status == NormStatus::converged);
@@ -287,7 +289,7 @@ TEST_CASE("SISO H-infinity: hard cases agree with the state-space route and the 
       CHECK(r.upper_bound >= expected);
       CHECK(r.upper_bound <= r.value * (1.0 + 3e-10));
     }
-    CHECK(hinf_norm(TransferFunction::delay(3, ts)).value == Approx(1.0).epsilon(1e-15));
+    CHECK(hinf_norm(TransferFunction::delay(3, hinf_ts)).value == Approx(1.0).epsilon(1e-15));
   }
   SECTION("ill-conditioned level-set pencils: QZ puts crossings 2e-6 and 3e-7 off the circle") {
     // Drawn by the random IIR generator above with seeds 4 (trial 225) and 3 (trial 7): with an
@@ -298,7 +300,7 @@ TEST_CASE("SISO H-infinity: hard cases agree with the state-space route and the 
                       1.7776310866734822e-07, 1.2418927732518167e-07},
                      {3.6682354653163052, 16.369011029393917, 31.491156696194885,
                       33.784518980768084, 21.88599891367398, 8.4171917647428423, 1.559525609903236},
-                     ts),
+                     hinf_ts),
                  worst);
     check_routes(
         TransferFunction(
@@ -314,7 +316,7 @@ TEST_CASE("SISO H-infinity: hard cases agree with the state-space route and the 
              1.5938811801320245, 0.73725415866459187, 0.27659650859360579, 0.064704013556452514,
              0.0080353523271863066, 0.0006485717908034464, 4.4965585705532984e-05,
              1.9446972678733822e-06, 5.1818080527862443e-08},
-            ts),
+            hinf_ts),
         worst);
   }
   SECTION("a sharp resonance at gain 1.5e11: Chebyshev crossings pushed off the real axis") {
@@ -326,7 +328,7 @@ TEST_CASE("SISO H-infinity: hard cases agree with the state-space route and the 
                                    289483.25898905599, 91709.268726435621, 24445.101961144694},
                                   {0.38648613268250004, -1.4293922885613919, 2.0908772654818555,
                                    -1.4225783334949222, 0.38280225012446822},
-                                  ts),
+                                  hinf_ts),
                  worst);
   }
   SECTION("an order-15 resonant model: the Chebyshev series loses too many digits") {
@@ -344,7 +346,7 @@ TEST_CASE("SISO H-infinity: hard cases agree with the state-space route and the 
          78.835100164411131, -85.109468900540577, 79.465946700989321, -65.078878289532383,
          45.896149312613645, -27.816495116396343, 14.882926390280049, -7.1299068024627008,
          2.9031442943591061, -0.89308022245346297, 0.17542924301543725, -0.016030938042966864},
-        ts);
+        hinf_ts);
     check_routes(h, worst);
     // The grid of check_routes is coarse for this peak: an independent fine sweep around it.
     double fine = 0.0;
@@ -355,14 +357,14 @@ TEST_CASE("SISO H-infinity: hard cases agree with the state-space route and the 
     CHECK(r.upper_bound >= fine * (1.0 - 1e-9));
   }
   SECTION("first-order models: Chebyshev series of degree 1") {
-    check_routes(TransferFunction({1.0}, {1.0, -0.9995}, ts), worst);
-    check_routes(TransferFunction({2.0, 1.0}, {1.0, 0.3}, ts), worst);
-    check_routes(TransferFunction({1.0, -1.0}, {1.0}, ts), worst);
+    check_routes(TransferFunction({1.0}, {1.0, -0.9995}, hinf_ts), worst);
+    check_routes(TransferFunction({2.0, 1.0}, {1.0, 0.3}, hinf_ts), worst);
+    check_routes(TransferFunction({1.0, -1.0}, {1.0}, hinf_ts), worst);
   }
 }
 
 TEST_CASE("SISO H-infinity: stability is checked with the margin", "[filters][norms][hinf_siso]") {
-  const TransferFunction h({1.0}, {1.0, -0.95}, ts);
+  const TransferFunction h({1.0}, {1.0, -0.95}, hinf_ts);
   HinfOptions options;
   options.stability_margin = 0.1;
   CHECK_THROWS_WITH(hinf_norm(h, options), Catch::Contains("sys") && Catch::Contains("stable"));

@@ -11,6 +11,7 @@
 #include "solver_test_support.hpp"
 
 using namespace qshape::solver;
+using qshape::solver::testing::random_vector;
 using qshape::solver::testing::sparse;
 
 namespace {
@@ -32,13 +33,6 @@ Eigen::MatrixXd random_symmetric(Index n, std::mt19937& rng) {
   Eigen::MatrixXd M(n, n);
   for (Index i = 0; i < n * n; ++i) M.data()[i] = normal(rng);
   return 0.5 * (M + M.transpose());
-}
-
-Vector random_vector(Index n, std::mt19937& rng) {
-  std::normal_distribution<double> normal;
-  Vector v(n);
-  for (Index i = 0; i < n; ++i) v(i) = normal(rng);
-  return v;
 }
 
 SolveResult at(const Vector& x) {

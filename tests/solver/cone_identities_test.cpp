@@ -16,13 +16,6 @@ using namespace qshape::solver::testing;
 
 namespace {
 
-Vector random_vector(Index size, std::mt19937& rng) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  Vector v(size);
-  for (Index i = 0; i < size; ++i) v(i) = normal(rng);
-  return v;
-}
-
 // A random point strictly inside the cone.
 Vector random_interior(const ConeSpec& cone, std::mt19937& rng) {
   std::uniform_real_distribution<double> uniform(0.2, 2.0);

@@ -85,9 +85,9 @@ ConicProblem random_structured_problem(std::mt19937& rng, const RandomCase& c) {
   p.A.setFromTriplets(a.begin(), a.end());
   p.G.resize(cone_row, size);
   p.G.setFromTriplets(g.begin(), g.end());
-  p.b = random_vector(rng, row);
-  p.c = random_vector(rng, size);
-  p.h = random_vector(rng, cone_row);
+  p.b = random_vector(row, rng);
+  p.c = random_vector(size, rng);
+  p.h = random_vector(cone_row, rng);
   return p;
 }
 
@@ -267,7 +267,7 @@ TEST_CASE("diagonal_sum backend: KKT solves equal the dense K0 solve", "[solver]
     const Eigen::MatrixXd K = dense_k0(p, scaling);
     detail::DiagonalSumBackend backend;
     for (int rhs = 0; rhs < 3; ++rhs) {
-      const Vector r = random_vector(rng, K.rows());
+      const Vector r = random_vector(K.rows(), rng);
       const KktSolve d = run_backend(backend, p, scaling, no_regularization(), r);
       CHECK(backend.cone_block_method() == c.method);
       const Vector residual = K * d.stacked() - r;
@@ -296,7 +296,7 @@ TEST_CASE("diagonal_sum backend: engine-shaped right sides equal the dense K0 so
     backend.analyze(p);
     REQUIRE(backend.factor(scaling, no_regularization()) != FactorStatus::failed);
     auto check_solve = [&](const Vector& rx, const char* what) {
-      const Vector ry = random_vector(rng, ny), rz = random_vector(rng, nz);
+      const Vector ry = random_vector(ny, rng), rz = random_vector(nz, rng);
       Vector r(nx + ny + nz);
       r << rx, ry, rz;
       KktSolve d;
@@ -309,15 +309,15 @@ TEST_CASE("diagonal_sum backend: engine-shaped right sides equal the dense K0 so
     sparse_rx(nx - 1) = 1.5;  // the corner X(L, L), where the Q-filter problem's c sits
     sparse_rx(2) = -0.5;
     check_solve(sparse_rx, "sparse rx");
-    const Vector dense_rx = random_vector(rng, nx);
+    const Vector dense_rx = random_vector(nx, rng);
     check_solve(dense_rx, "dense rx");
     check_solve(0.37 * dense_rx, "a multiple of the last dense rx");
-    check_solve(random_vector(rng, nx), "another dense rx");
+    check_solve(random_vector(nx, rng), "another dense rx");
 
     // solve_without_x: (dy, dz) and, for the dx it does not form, c'dx, A dx and the rows of
     // G dx after the PSD block.
-    const Vector rx = random_vector(rng, nx), ry = random_vector(rng, ny);
-    const Vector rz = random_vector(rng, nz);
+    const Vector rx = random_vector(nx, rng), ry = random_vector(ny, rng);
+    const Vector rz = random_vector(nz, rng);
     Vector r(nx + ny + nz);
     r << rx, ry, rz;
     const Vector reference = lu.solve(r);
@@ -347,8 +347,8 @@ TEST_CASE("diagonal_sum backend: engine-shaped right sides equal the dense K0 so
     Vector dx;
     REQUIRE(backend.x_from_exact_rows(rz, dz, dx));
     CHECK((dx - dx_reference).norm() <= 1e-8 * scale);
-    const Vector rx1 = random_vector(rng, nx), ry1 = random_vector(rng, ny);
-    const Vector rz1 = random_vector(rng, nz);
+    const Vector rx1 = random_vector(nx, rng), ry1 = random_vector(ny, rng);
+    const Vector rz1 = random_vector(nz, rng);
     Vector dy1, dz1;
     REQUIRE(backend.solve_without_x(rx1, ry1, rz1, objective, products, dy1, dz1));
     const double t = -0.83;
@@ -392,7 +392,7 @@ TEST_CASE("diagonal_sum backend: ||K||_inf of fixed taps equals a frequency-grid
           "[solver][diagonal_sum]") {
   std::mt19937 rng(42);
   for (Index taps : {1, 2, 3, 8, 21, 40}) {
-    const Vector theta = random_vector(rng, taps);
+    const Vector theta = random_vector(taps, rng);
     const ConicProblem p = reduced_fir_problem(taps, &theta, {});
     const double reference = fir_hinf_by_grid(theta);
     const SolveResult r = solve(p, with_backend(BackendKind::automatic));

@@ -8,13 +8,6 @@
 
 namespace qshape::solver::testing {
 
-Vector random_vector(std::mt19937& rng, Index n) {
-  std::normal_distribution<double> normal;
-  Vector v(n);
-  for (Index i = 0; i < n; ++i) v(i) = normal(rng);
-  return v;
-}
-
 ConeScaling random_scaling(const std::vector<ConeSpec>& cones, std::mt19937& rng) {
   ConeScaling scaling(cones);
   std::uniform_real_distribution<double> uniform(0.2, 2.0);
@@ -31,7 +24,7 @@ ConeScaling random_scaling(const std::vector<ConeSpec>& cones, std::mt19937& rng
         SecondOrderScaling w;
         w.eta = uniform(rng);
         w.w_bar = Vector(n);
-        w.w_bar.tail(n - 1) = 0.5 * random_vector(rng, n - 1);
+        w.w_bar.tail(n - 1) = 0.5 * random_vector(n - 1, rng);
         w.w_bar(0) = std::sqrt(1.0 + w.w_bar.tail(n - 1).squaredNorm());
         scaling.block(k) = w;
         break;
@@ -39,7 +32,7 @@ ConeScaling random_scaling(const std::vector<ConeSpec>& cones, std::mt19937& rng
       case ConeKind::psd: {
         PsdScaling w;
         w.R = Eigen::MatrixXd::Identity(n, n);
-        for (Index j = 0; j < n; ++j) w.R.col(j) += 0.3 * random_vector(rng, n);
+        for (Index j = 0; j < n; ++j) w.R.col(j) += 0.3 * random_vector(n, rng);
         w.R_inv = w.R.inverse();
         w.V_inv = w.R_inv.transpose() * w.R_inv;
         scaling.block(k) = w;

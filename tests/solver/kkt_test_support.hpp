@@ -7,10 +7,9 @@
 #include "qshape/solver/cone_scaling.hpp"
 #include "qshape/solver/kkt_backend.hpp"
 #include "qshape/solver/problem.hpp"
+#include "solver_test_support.hpp"
 
 namespace qshape::solver::testing {
-
-Vector random_vector(std::mt19937& rng, Index n);
 
 // An NT-like scaling with random, moderately conditioned blocks in the engine's convention.
 ConeScaling random_scaling(const std::vector<ConeSpec>& cones, std::mt19937& rng);

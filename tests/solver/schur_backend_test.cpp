@@ -58,7 +58,7 @@ TEST_CASE("Schur backend solves K0 for random scalings", "[schur]") {
       const ConicProblem& P = g.problem;
       const ConeScaling scaling = random_scaling(P.cones, rng);
       const Eigen::MatrixXd K = dense_k0(P, scaling);
-      const Vector r = random_vector(rng, K.rows());
+      const Vector r = random_vector(K.rows(), rng);
       const auto schur = make_schur_backend(Options{});
       REQUIRE(schur->name() == "schur");
       const KktSolve d = run_backend(*schur, P, scaling, no_regularization(), r);
@@ -95,7 +95,7 @@ TEST_CASE("Schur backend enlarges the regularisation when M is singular", "[schu
   CHECK(schur->factor(scaling, dynamic) == FactorStatus::regularized);
   CHECK(schur->used_regularization().primal >= dynamic.threshold);
   // With the enlarged dp the solve is that of K_reg: check the (x, x) rows of the first block.
-  const Vector rx = random_vector(rng, 3), rz = random_vector(rng, 6);
+  const Vector rx = random_vector(3, rng), rz = random_vector(6, rng);
   Vector dx, dy, dz;
   schur->solve(rx, Vector(), rz, dx, dy, dz);
   const Eigen::MatrixXd K = dense_k0(P, scaling);

@@ -39,6 +39,13 @@ double inf_norm(const Vector& v) {
 
 }  // namespace
 
+Vector random_vector(Index n, std::mt19937& rng) {
+  std::normal_distribution<double> normal;
+  Vector v(n);
+  for (Index i = 0; i < n; ++i) v(i) = normal(rng);
+  return v;
+}
+
 Eigen::MatrixXd random_orthogonal(Index n, std::mt19937& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
   Eigen::MatrixXd g(n, n);

@@ -13,6 +13,9 @@ namespace qshape::solver::testing {
 
 SparseMatrix sparse(const Eigen::MatrixXd& dense);
 
+// n independent standard normal entries.
+Vector random_vector(Index n, std::mt19937& rng);
+
 // A random orthogonal n x n matrix (Householder QR of a Gaussian one).
 Eigen::MatrixXd random_orthogonal(Index n, std::mt19937& rng);
 // Q diag(d) Q' with Q random_orthogonal and d uniform in [lo, hi].

@@ -24,7 +24,7 @@ using qshape::sweep_test::read_text;
 
 namespace {
 
-std::filesystem::path scratch(const std::string& name) {
+std::filesystem::path base_scratch(const std::string& name) {
   return qshape::sweep_test::fresh_scratch_dir("sweeprun", name);
 }
 
@@ -35,13 +35,14 @@ const char* kShortRun =
     "[figure6]\nvcm_centers_hz = []\nma_centers_hz = []\n"
     "[output]\nfigures = false\nfrequency_points = 300\ntime_trace_samples = 100\n";
 
-SweepSpec load(const std::filesystem::path& dir, const std::string& sweep_text) {
+SweepSpec load_base_sweep(const std::filesystem::path& dir, const std::string& sweep_text) {
   std::ofstream(dir / "short.toml") << kShortRun;
   std::ofstream(dir / "s.toml") << sweep_text;
   return load_sweep_spec(dir / "s.toml", &describe_experiment);
 }
 
-std::vector<SweepRow> run(const SweepSpec& spec, const std::filesystem::path& out, int jobs) {
+std::vector<SweepRow> run_base_sweep(const SweepSpec& spec, const std::filesystem::path& out,
+                                     int jobs) {
   return qshape::sweep_test::run_and_read_rows(spec, out, jobs);
 }
 
@@ -74,21 +75,21 @@ void check_close(const json& metric, const json& reference, const char* name) {
 }  // namespace
 
 TEST_CASE("run-base sweep points equal `qshape run` of the equivalent configs", "[sweep][run]") {
-  const auto dir = scratch("direct");
-  const SweepSpec spec =
-      load(dir,
-           "name = \"direct\"\nbase = \"run\"\ncombine = \"zip\"\n"
-           "metrics = [\"stable\", \"stability_verdict\", \"spectral_radius\", \"mu_peak\", "
-           "\"mu_peak_hz\", \"pes_3sigma_baseline\", \"pes_3sigma_ddob\", \"pes_reduction_ratio\", "
-           "\"spectrum_outside_ddob\", \"q1_depth_db\", \"q1_s_ddob_db\", \"q1_s_baseline_db\", "
-           "\"q2_depth_db\", \"peak_db\", \"peak_hz\", \"s_peak_db_ddob\", \"s_peak_hz_ddob\", "
-           "\"s_peak_db_baseline\", \"q1_status\", \"q1_gamma\", \"q1_db_dc\", \"q1_db_nyquist\", "
-           "\"q1_hinf_sensitivity_factor\", \"q1_db_other_center\", \"q1_constraint_margin_db\", "
-           "\"q2_status\", \"q2_gamma\", \"q2_db_dc\", \"q2_iterations\"]\n"
-           "[parameters]\nconfig = \"short.toml\"\n"
-           "[axes]\nseed = [7, 8, 9]\nq1_bandwidth_hz = [300.0, 500.0, 400.0]\n"
-           "q1_center_hz = [1000.0, 1200.0, 900.0]\nq2_enabled = [true, true, false]\n");
-  const auto rows = run(spec, dir / "out", 2);
+  const auto dir = base_scratch("direct");
+  const SweepSpec spec = load_base_sweep(
+      dir,
+      "name = \"direct\"\nbase = \"run\"\ncombine = \"zip\"\n"
+      "metrics = [\"stable\", \"stability_verdict\", \"spectral_radius\", \"mu_peak\", "
+      "\"mu_peak_hz\", \"pes_3sigma_baseline\", \"pes_3sigma_ddob\", \"pes_reduction_ratio\", "
+      "\"spectrum_outside_ddob\", \"q1_depth_db\", \"q1_s_ddob_db\", \"q1_s_baseline_db\", "
+      "\"q2_depth_db\", \"peak_db\", \"peak_hz\", \"s_peak_db_ddob\", \"s_peak_hz_ddob\", "
+      "\"s_peak_db_baseline\", \"q1_status\", \"q1_gamma\", \"q1_db_dc\", \"q1_db_nyquist\", "
+      "\"q1_hinf_sensitivity_factor\", \"q1_db_other_center\", \"q1_constraint_margin_db\", "
+      "\"q2_status\", \"q2_gamma\", \"q2_db_dc\", \"q2_iterations\"]\n"
+      "[parameters]\nconfig = \"short.toml\"\n"
+      "[axes]\nseed = [7, 8, 9]\nq1_bandwidth_hz = [300.0, 500.0, 400.0]\n"
+      "q1_center_hz = [1000.0, 1200.0, 900.0]\nq2_enabled = [true, true, false]\n");
+  const auto rows = run_base_sweep(spec, dir / "out", 2);
   REQUIRE(rows.size() == 3);
 
   struct Point {
@@ -169,14 +170,15 @@ TEST_CASE("run-base sweep points equal `qshape run` of the equivalent configs", 
 }
 
 TEST_CASE("run-base sweep rows are the same for --jobs 1 and --jobs 2", "[sweep][run]") {
-  const auto dir = scratch("jobs");
-  const SweepSpec spec = load(dir,
-                              "name = \"jobs\"\nbase = \"run\"\n"
-                              "[parameters]\nconfig = \"short.toml\"\n"
-                              "[axes]\nseed = [1, 2]\nq1_bandwidth_hz = [300.0, 600.0]\n");
+  const auto dir = base_scratch("jobs");
+  const SweepSpec spec =
+      load_base_sweep(dir,
+                      "name = \"jobs\"\nbase = \"run\"\n"
+                      "[parameters]\nconfig = \"short.toml\"\n"
+                      "[axes]\nseed = [1, 2]\nq1_bandwidth_hz = [300.0, 600.0]\n");
   // Fresh evaluators: with two jobs the first points also build the shared plants concurrently.
-  run(spec, dir / "one", 1);
-  run(spec, dir / "two", 2);
+  run_base_sweep(spec, dir / "one", 1);
+  run_base_sweep(spec, dir / "two", 2);
   CHECK(read_text(dir / "one" / "points.csv") == read_text(dir / "two" / "points.csv"));
   CHECK(read_text(dir / "one" / "points.jsonl") == read_text(dir / "two" / "points.jsonl"));
   const auto rows = read_result_rows(dir / "one");
@@ -193,19 +195,20 @@ TEST_CASE("run-base sweep rows are the same for --jobs 1 and --jobs 2", "[sweep]
 }
 
 TEST_CASE("run-base points that fail are rows with their status", "[sweep][run]") {
-  const auto dir = scratch("status");
+  const auto dir = base_scratch("status");
   // n_k = 1 leaves no free tap for the bounds (infeasible); a centre above Nyquist is invalid;
   // without the extra bounds near Nyquist the VCM DDOB destabilises the loop (paper.toml notes).
-  const SweepSpec spec = load(dir,
-                              "name = \"status\"\nbase = \"run\"\ncombine = \"zip\"\n"
-                              "metrics = [\"stable\", \"mu_peak\", \"pes_3sigma_ddob\", "
-                              "\"q1_gamma\", \"q1_status\"]\n"
-                              "[parameters]\nconfig = \"short.toml\"\nq2_enabled = false\n"
-                              "[axes]\nq1_n_k = [1, 16, 16, 16]\n"
-                              "q1_center_hz = [1000.0, 20000.0, 1000.0, 1000.0]\n"
-                              "constraints = [[], [], [], [[11000.0, -50.0], [12000.0, -50.0], "
-                              "[12700.0, -50.0]]]\n");
-  const auto rows = run(spec, dir / "out", 2);
+  const SweepSpec spec =
+      load_base_sweep(dir,
+                      "name = \"status\"\nbase = \"run\"\ncombine = \"zip\"\n"
+                      "metrics = [\"stable\", \"mu_peak\", \"pes_3sigma_ddob\", "
+                      "\"q1_gamma\", \"q1_status\"]\n"
+                      "[parameters]\nconfig = \"short.toml\"\nq2_enabled = false\n"
+                      "[axes]\nq1_n_k = [1, 16, 16, 16]\n"
+                      "q1_center_hz = [1000.0, 20000.0, 1000.0, 1000.0]\n"
+                      "constraints = [[], [], [], [[11000.0, -50.0], [12000.0, -50.0], "
+                      "[12700.0, -50.0]]]\n");
+  const auto rows = run_base_sweep(spec, dir / "out", 2);
   REQUIRE(rows.size() == 4);
   CHECK(rows[0].status == "infeasible");
   CHECK_THAT(rows[0].message, Catch::Contains("s.toml:9") && Catch::Contains("q1.n_k") &&
@@ -235,9 +238,9 @@ TEST_CASE("run-base points that fail are rows with their status", "[sweep][run]"
 }
 
 TEST_CASE("run-base sweep errors name the key and the line", "[sweep][run]") {
-  const auto dir = scratch("errors");
+  const auto dir = base_scratch("errors");
   const auto bad = [&](const std::string& text) {
-    const SweepSpec spec = load(dir, text);
+    const SweepSpec spec = load_base_sweep(dir, text);
     (void)make_point_evaluator(spec);
   };
   CHECK_THROWS_WITH(bad("base = \"run\"\n[axes]\nq1_f0_hz = [900.0]\n"),
@@ -272,11 +275,11 @@ TEST_CASE("run-base sweep errors name the key and the line", "[sweep][run]") {
 }
 
 TEST_CASE("a run-base sweep whose config changed is not resumed", "[sweep][run]") {
-  const auto dir = scratch("resume");
+  const auto dir = base_scratch("resume");
   const std::string text =
       "name = \"resume\"\nbase = \"run\"\nmetrics = [\"stable\"]\n"
       "[parameters]\nconfig = \"short.toml\"\nq2_enabled = false\n";
-  const SweepSpec spec = load(dir, text);
+  const SweepSpec spec = load_base_sweep(dir, text);
   const auto evaluator = make_point_evaluator(spec);
   run_sweep(spec, *evaluator, dir / "out", {});
   SweepRunOptions resume;

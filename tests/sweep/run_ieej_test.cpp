@@ -27,19 +27,20 @@ using qshape::sweep_test::read_text;
 
 namespace {
 
-std::filesystem::path scratch(const std::string& name) {
+std::filesystem::path ieej_scratch(const std::string& name) {
   return qshape::sweep_test::fresh_scratch_dir("sweepieej", name);
 }
 
 const std::filesystem::path kIeejConfig =
     std::filesystem::path(QSHAPE_SOURCE_DIR) / "experiments" / "configs" / "ieej-benchmark.toml";
 
-SweepSpec load(const std::filesystem::path& dir, const std::string& sweep_text) {
+SweepSpec load_ieej_sweep(const std::filesystem::path& dir, const std::string& sweep_text) {
   std::ofstream(dir / "s.toml") << sweep_text;
   return load_sweep_spec(dir / "s.toml", &describe_experiment);
 }
 
-std::vector<SweepRow> run(const SweepSpec& spec, const std::filesystem::path& out, int jobs) {
+std::vector<SweepRow> run_ieej_sweep(const SweepSpec& spec, const std::filesystem::path& out,
+                                     int jobs) {
   return qshape::sweep_test::run_and_read_rows(spec, out, jobs);
 }
 
@@ -110,13 +111,14 @@ const char* kMetrics =
 }  // namespace
 
 TEST_CASE("IEEJ sweep rows equal the IEEJ case study's rows", "[sweep][run][ieej]") {
-  const auto dir = scratch("rows");
+  const auto dir = ieej_scratch("rows");
   // Two cases around the nominal RT, the nominal last: the design is shared, whatever order.
-  const SweepSpec spec = load(dir, std::string("name = \"ieej\"\nbase = \"run\"\n") + kMetrics +
-                                       "[parameters]\nconfig = \"" + kIeejConfig.string() +
-                                       "\"\nsamples = 8192\nfrequency_points = 300\n"
-                                       "[axes]\nplant = [\"HT-5\", \"LT\", \"RT\"]\n");
-  const auto rows = run(spec, dir / "two", 2);
+  const SweepSpec spec =
+      load_ieej_sweep(dir, std::string("name = \"ieej\"\nbase = \"run\"\n") + kMetrics +
+                               "[parameters]\nconfig = \"" + kIeejConfig.string() +
+                               "\"\nsamples = 8192\nfrequency_points = 300\n"
+                               "[axes]\nplant = [\"HT-5\", \"LT\", \"RT\"]\n");
+  const auto rows = run_ieej_sweep(spec, dir / "two", 2);
   REQUIRE(rows.size() == 3);
 
   // The case study on the same config (what `qshape run` writes, without the figures).
@@ -207,34 +209,35 @@ TEST_CASE("IEEJ sweep rows equal the IEEJ case study's rows", "[sweep][run][ieej
   CHECK(rows[0].metrics["mu_peak"] != rows[2].metrics["mu_peak"]);
 
   // One job gives the same files (there, the design is built by the one worker).
-  run(spec, dir / "one", 1);
+  run_ieej_sweep(spec, dir / "one", 1);
   CHECK(read_text(dir / "one" / "points.csv") == read_text(dir / "two" / "points.csv"));
   CHECK(read_text(dir / "one" / "points.jsonl") == read_text(dir / "two" / "points.jsonl"));
 }
 
 TEST_CASE("IEEJ sweep: plant cases that are unknown or of the other plant", "[sweep][run][ieej]") {
-  const auto dir = scratch("bad");
+  const auto dir = ieej_scratch("bad");
   const std::string ieej = "\"" + kIeejConfig.string() + "\"";
   // An unknown case: the sweep is rejected when loaded, naming the key, its line and the case.
   CHECK_THROWS_WITH(
-      make_point_evaluator(load(dir, "base = \"run\"\n[parameters]\nconfig = " + ieej +
-                                         "\n[axes]\nplant = [\"RT\", \"XT+5\"]\n")),
+      make_point_evaluator(load_ieej_sweep(dir, "base = \"run\"\n[parameters]\nconfig = " + ieej +
+                                                    "\n[axes]\nplant = [\"RT\", \"XT+5\"]\n")),
       Catch::Contains("s.toml:5") && Catch::Contains("key 'axes.plant'") &&
           Catch::Contains("parameter 'plant'") && Catch::Contains("unknown plant case 'XT+5'") &&
           Catch::Contains("\"HT-5\""));
-  CHECK_THROWS_WITH(make_point_evaluator(load(dir, "base = \"run\"\n[parameters]\nconfig = " +
-                                                       ieej + "\nplant = \"rt\"\n")),
-                    Catch::Contains("s.toml:4") && Catch::Contains("parameters.plant") &&
-                        Catch::Contains("unknown plant case 'rt'"));
+  CHECK_THROWS_WITH(
+      make_point_evaluator(load_ieej_sweep(
+          dir, "base = \"run\"\n[parameters]\nconfig = " + ieej + "\nplant = \"rt\"\n")),
+      Catch::Contains("s.toml:4") && Catch::Contains("parameters.plant") &&
+          Catch::Contains("unknown plant case 'rt'"));
 
   // A case of the other plant model, or none for the benchmark: rows with status "invalid"
   // naming the parameter and its line (nothing is computed for them).
   const SweepSpec spec =
-      load(dir,
-           "name = \"bad\"\nbase = \"run\"\ncombine = \"zip\"\nmetrics = [\"stable\"]\n"
-           "[axes]\nconfig = [\"builtin:paper\", " +
-               ieej + "]\nplant = [\"LT\", \"paper\"]\n");
-  const auto rows = run(spec, dir / "out", 2);
+      load_ieej_sweep(dir,
+                      "name = \"bad\"\nbase = \"run\"\ncombine = \"zip\"\nmetrics = [\"stable\"]\n"
+                      "[axes]\nconfig = [\"builtin:paper\", " +
+                          ieej + "]\nplant = [\"LT\", \"paper\"]\n");
+  const auto rows = run_ieej_sweep(spec, dir / "out", 2);
   REQUIRE(rows.size() == 2);
   CHECK(rows[0].status == "invalid");
   CHECK_THAT(rows[0].message, Catch::Contains("s.toml:7") && Catch::Contains("parameter 'plant'") &&
@@ -245,11 +248,12 @@ TEST_CASE("IEEJ sweep: plant cases that are unknown or of the other plant", "[sw
                                   Catch::Contains("\"paper\" is the paper's plant") &&
                                   Catch::Contains("ieej_benchmark"));
 
-  const SweepSpec no_case = load(dir,
-                                 "name = \"none\"\nbase = \"run\"\nmetrics = [\"stable\"]\n"
-                                 "[parameters]\nconfig = " +
-                                     ieej + "\n[axes]\nq1_n_k = [16, 24]\n");
-  const auto none = run(no_case, dir / "none", 1);
+  const SweepSpec no_case =
+      load_ieej_sweep(dir,
+                      "name = \"none\"\nbase = \"run\"\nmetrics = [\"stable\"]\n"
+                      "[parameters]\nconfig = " +
+                          ieej + "\n[axes]\nq1_n_k = [16, 24]\n");
+  const auto none = run_ieej_sweep(no_case, dir / "none", 1);
   REQUIRE(none.size() == 2);
   for (const auto& row : none) {
     CHECK(row.status == "invalid");

@@ -17,16 +17,16 @@
 
 namespace {
 
-std::filesystem::path scratch(const std::string& name) {
+std::filesystem::path cli_scratch(const std::string& name) {
   return qshape::sweep_test::fresh_scratch_dir("sweepcli", name);
 }
 
-int run(const std::string& command) {
+int run_command(const std::string& command) {
   return std::system(command.c_str());
 }
 
 // Closed-form designs: the sweep machinery is under test here, not the solver.
-const char* kSweep =
+const char* kCliSweep =
     "name = \"cli\"\nbase = \"qfilter\"\n"
     "metrics = [\"depth_db\", \"peak_db\", \"q_db_dc\"]\n"
     "[parameters]\nmethod = \"chen-tomizuka\"\nm = 1\ngrid_points = 200\n"
@@ -36,19 +36,19 @@ const char* kSweep =
 
 TEST_CASE("three shards run by GNU parallel and merged equal the single-process sweep",
           "[sweep][cli]") {
-  if (run("command -v parallel > /dev/null 2>&1") != 0)
+  if (run_command("command -v parallel > /dev/null 2>&1") != 0)
     return qshape::testing::skip_check("GNU parallel not installed (Debian package parallel)");
-  const auto dir = scratch("parallel");
+  const auto dir = cli_scratch("parallel");
   const auto file = dir / "s.toml";
-  std::ofstream(file) << kSweep;
+  std::ofstream(file) << kCliSweep;
   const std::string cli = QSHAPE_CLI_PATH;
-  REQUIRE(run(cli + " sweep " + file.string() + " --out " + (dir / "single").string() +
-              " --jobs 1 2> /dev/null") == 0);
-  REQUIRE(run("parallel --halt now,fail=1 " + cli + " sweep " + file.string() + " --out " +
-              (dir / "shard{}").string() + " --shard {}/3 ::: 1 2 3 2> /dev/null") == 0);
-  REQUIRE(run(cli + " sweep merge " + (dir / "shard1").string() + " " + (dir / "shard2").string() +
-              " " + (dir / "shard3").string() + " --out " + (dir / "merged").string() +
-              " 2> /dev/null") == 0);
+  REQUIRE(run_command(cli + " sweep " + file.string() + " --out " + (dir / "single").string() +
+                      " --jobs 1 2> /dev/null") == 0);
+  REQUIRE(run_command("parallel --halt now,fail=1 " + cli + " sweep " + file.string() + " --out " +
+                      (dir / "shard{}").string() + " --shard {}/3 ::: 1 2 3 2> /dev/null") == 0);
+  REQUIRE(run_command(cli + " sweep merge " + (dir / "shard1").string() + " " +
+                      (dir / "shard2").string() + " " + (dir / "shard3").string() + " --out " +
+                      (dir / "merged").string() + " 2> /dev/null") == 0);
   const auto single = qshape::experiments::read_result_rows(dir / "single");
   const auto merged = qshape::experiments::read_result_rows(dir / "merged");
   REQUIRE(single.size() == 14);
@@ -63,13 +63,13 @@ TEST_CASE("three shards run by GNU parallel and merged equal the single-process 
 }
 
 TEST_CASE("sweep command errors name the option or key", "[sweep][cli]") {
-  const auto dir = scratch("errors");
+  const auto dir = cli_scratch("errors");
   const auto file = dir / "s.toml";
   std::ofstream(file) << "base = \"qfilter\"\n[axes]\nbogus = [1]\n";
   const std::string cli = QSHAPE_CLI_PATH;
   const auto err = (dir / "err.txt").string();
-  const int status =
-      run(cli + " sweep " + file.string() + " --out " + (dir / "o").string() + " 2> " + err);
+  const int status = run_command(cli + " sweep " + file.string() + " --out " +
+                                 (dir / "o").string() + " 2> " + err);
   CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 2));  // bad input
   std::ifstream in(err);
   const std::string text{std::istreambuf_iterator<char>(in), {}};
@@ -82,8 +82,8 @@ TEST_CASE("sweep command errors name the option or key", "[sweep][cli]") {
             "nk = { from = 1, to = 2000, step = 1 }\n",
             5}}) {
     std::ofstream(file) << sweep;
-    const int code =
-        run(cli + " sweep " + file.string() + " --out " + (dir / "o3").string() + " 2> " + err);
+    const int code = run_command(cli + " sweep " + file.string() + " --out " +
+                                 (dir / "o3").string() + " 2> " + err);
     std::ifstream again(err);
     const std::string message{std::istreambuf_iterator<char>(again), {}};
     INFO(sweep << "stderr: " << message);
@@ -91,8 +91,8 @@ TEST_CASE("sweep command errors name the option or key", "[sweep][cli]") {
     CHECK_THAT(message, Catch::Contains(file.string() + ":" + std::to_string(line) + ": "));
   }
   std::ofstream(file) << "base = \"qfilter\"\n";
-  CHECK(run(cli + " sweep " + file.string() + " --out " + (dir / "o2").string() +
-            " --shard 4/3 2> " + err) != 0);
+  CHECK(run_command(cli + " sweep " + file.string() + " --out " + (dir / "o2").string() +
+                    " --shard 4/3 2> " + err) != 0);
   std::ifstream in2(err);
   CHECK_THAT(std::string(std::istreambuf_iterator<char>(in2), {}), Catch::Contains("--shard"));
 }

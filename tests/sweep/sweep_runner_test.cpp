@@ -8,20 +8,22 @@
 #include <catch2/catch.hpp>
 
 #include "fake_experiment.hpp"
+#include "scratch_files.hpp"
 #include "sweep/sweep_output.hpp"
 #include "sweep/sweep_runner.hpp"
 
 using namespace qshape::experiments;
+using qshape::sweep_test::read_text;
 using qshape::testing::fake_descriptor;
 using qshape::testing::FakeEvaluator;
 
 namespace {
 
-const char* kSweep =
+const char* kFakeSweep =
     "name = \"t\"\nbase = \"fake\"\nmetrics = [\"square\", \"sum\", \"ratio\"]\n"
     "[axes]\nx = { from = 0, to = 3, step = 0.25 }\nn = [-1, 0, 1, 2, 3]\n";
 
-std::filesystem::path scratch(const std::string& name) {
+std::filesystem::path runner_scratch(const std::string& name) {
   auto dir = std::filesystem::temp_directory_path() /
              ("qshape-sweep-" + std::to_string(::getpid()) + "-" + name);
   std::filesystem::remove_all(dir);
@@ -29,7 +31,7 @@ std::filesystem::path scratch(const std::string& name) {
 }
 
 SweepSpec spec() {
-  return parse_sweep_spec(kSweep, "t.toml", &fake_descriptor);
+  return parse_sweep_spec(kFakeSweep, "t.toml", &fake_descriptor);
 }
 
 std::vector<nlohmann::json> rows_of(const std::filesystem::path& dir) {
@@ -38,15 +40,10 @@ std::vector<nlohmann::json> rows_of(const std::filesystem::path& dir) {
   return out;
 }
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 }  // namespace
 
 TEST_CASE("sweep rows are the same whatever the number of jobs", "[sweep]") {
-  const auto one = scratch("jobs1"), two = scratch("jobs2");
+  const auto one = runner_scratch("jobs1"), two = runner_scratch("jobs2");
   FakeEvaluator evaluator;
   SweepRunOptions options;
   options.jobs = 1;
@@ -67,14 +64,14 @@ TEST_CASE("sweep rows are the same whatever the number of jobs", "[sweep]") {
 }
 
 TEST_CASE("three shards merged equal the single-process sweep", "[sweep]") {
-  const auto whole = scratch("whole"), merged = scratch("merged");
+  const auto whole = runner_scratch("whole"), merged = runner_scratch("merged");
   FakeEvaluator evaluator;
   run_sweep(spec(), evaluator, whole, {});
   std::vector<std::filesystem::path> shards;
   for (int k = 1; k <= 3; ++k) {
     SweepRunOptions options;
     options.shard = parse_shard(std::to_string(k) + "/3");
-    shards.push_back(scratch("shard" + std::to_string(k)));
+    shards.push_back(runner_scratch("shard" + std::to_string(k)));
     run_sweep(spec(), evaluator, shards.back(), options);
   }
   CHECK_THROWS_WITH(merge_sweeps({shards[0], shards[1]}, merged), Catch::Contains("2 of 3 shards"));
@@ -86,7 +83,7 @@ TEST_CASE("three shards merged equal the single-process sweep", "[sweep]") {
 }
 
 TEST_CASE("a sweep killed half-way resumes to the uninterrupted result", "[sweep]") {
-  const auto reference = scratch("reference"), killed = scratch("killed");
+  const auto reference = runner_scratch("reference"), killed = runner_scratch("killed");
   FakeEvaluator evaluator;
   run_sweep(spec(), evaluator, reference, {});
 
@@ -123,18 +120,18 @@ TEST_CASE("fail-fast stops, and bad output directories are refused", "[sweep]") 
   SweepRunOptions options;
   options.fail_fast = true;
   options.jobs = 1;
-  const auto dir = scratch("failfast");
+  const auto dir = runner_scratch("failfast");
   const auto s = run_sweep(spec(), evaluator, dir, options);
   CHECK(s.completion == SweepCompletion::stopped_early);
   CHECK(s.evaluated == 1);  // the first point (n = -1) is invalid
   CHECK(!std::filesystem::exists(dir / "points.csv"));
 
   // An existing sweep is not overwritten without --resume.
-  const auto done = scratch("done");
+  const auto done = runner_scratch("done");
   run_sweep(spec(), evaluator, done, {});
   CHECK_THROWS_WITH(run_sweep(spec(), evaluator, done, {}), Catch::Contains("--resume"));
   // A path below a regular file cannot be a directory.
-  const auto file = scratch("file");
+  const auto file = runner_scratch("file");
   std::ofstream(file) << "x";
   CHECK_THROWS_WITH(run_sweep(spec(), evaluator, file / "sub", {}), Catch::Contains("--out"));
 }

@@ -21,7 +21,7 @@
 namespace qshape::experiments {
 namespace {
 
-constexpr int kSteps = 8;
+constexpr int kPaperCaseStudySteps = 8;
 
 double db_of(std::complex<double> h) {
   return 20.0 * std::log10(std::abs(h));
@@ -82,7 +82,8 @@ CaseStudyComputation compute_case_study(const CaseStudyConfig& config,
   try {
     if (progress)
       progress(CaseStudyProgress{
-          1, kSteps, "building the plants P1, P2, fitting P̂1, P̂2 and the baseline controller"});
+          1, kPaperCaseStudySteps,
+          "building the plants P1, P2, fitting P̂1, P̂2 and the baseline controller"});
     plants.emplace(build_case_study_plants(config));
   } catch (...) {
     rethrow_in_stage("step 1 (plants)");
@@ -96,7 +97,7 @@ CaseStudyComputation compute_case_study(const CaseStudyConfig& config,
                                         const CaseStudyProgressCallback& progress) {
   config.validate();
   auto report = [&progress](int step, const std::string& message) {
-    if (progress) progress(CaseStudyProgress{step, kSteps, message});
+    if (progress) progress(CaseStudyProgress{step, kPaperCaseStudySteps, message});
   };
   CaseStudyComputation out;
   CaseStudySummary& summary = out.summary;
@@ -219,7 +220,7 @@ CaseStudySummary run_case_study(const CaseStudyConfig& config, const std::filesy
   const auto start = std::chrono::steady_clock::now();
   config.validate();
   auto report = [&progress](int step, const std::string& message) {
-    if (progress) progress(CaseStudyProgress{step, kSteps, message});
+    if (progress) progress(CaseStudyProgress{step, kPaperCaseStudySteps, message});
   };
   WrittenFiles written;
   try {

@@ -9,9 +9,6 @@
 namespace qshape::experiments {
 namespace {
 
-const std::string kFrequency = "Frequency [Hz]";
-const std::string kMagnitude = "Magnitude [dB]";
-
 std::string hz_label(double hz) {
   std::ostringstream s;
   s << hz;
@@ -23,7 +20,7 @@ Eigen::VectorXd db(const Eigen::VectorXcd& h) {
 }
 
 PlotAxis log_frequency_axis(const LoopAnalysis& loop) {
-  return PlotAxis{kFrequency, true, loop.f_hz[0], loop.f_hz[loop.f_hz.size() - 1]};
+  return PlotAxis{kFrequencyAxisLabel, true, loop.f_hz[0], loop.f_hz[loop.f_hz.size() - 1]};
 }
 
 void figure4(const CaseStudyConfig& config, const LoopAnalysis& loop,
@@ -41,7 +38,7 @@ void figure4(const CaseStudyConfig& config, const LoopAnalysis& loop,
   f.panels.push_back({"Magnitude",
                       "frequency_hz",
                       log_frequency_axis(loop),
-                      PlotAxis{kMagnitude},
+                      PlotAxis{kMagnitudeAxisLabel},
                       {{"p1_db", "P_1 (11th order, notched)"},
                        {"p1_hat_db", "P̂_1 (NMP zero replaced)", LineDash::dashed}},
                       "top right",
@@ -71,7 +68,7 @@ void figure5(const CaseStudyConfig& config, const LoopAnalysis& loop,
   f.panels.push_back({"",
                       "frequency_hz",
                       log_frequency_axis(loop),
-                      PlotAxis{kMagnitude},
+                      PlotAxis{kMagnitudeAxisLabel},
                       {{"s_baseline_db", "baseline (no DDOB)"},
                        {"s_ddob_db", "VCM DDOB + MA DDOB", LineDash::dashed}},
                       "bottom right",
@@ -88,8 +85,13 @@ void figure6(const CaseStudyConfig& config, const CaseStudyCurves& curves,
   Figure f;
   f.name = "fig6_q_configurations";
   f.title = "Fig. 6: sensitivity with Q centred at different frequencies (one DDOB at a time)";
-  PlotPanel p{
-      "", "frequency_hz", log_frequency_axis(loop), PlotAxis{kMagnitude}, {}, "bottom right", {}};
+  PlotPanel p{"",
+              "frequency_hz",
+              log_frequency_axis(loop),
+              PlotAxis{kMagnitudeAxisLabel},
+              {},
+              "bottom right",
+              {}};
   p.series.push_back({"s_baseline_db", "baseline", LineDash::solid, 2.5, 8});
   int color = 1;
   for (const Figure6Curve& c : curves.figure6) {
@@ -117,7 +119,7 @@ void figure7(const CaseStudyConfig& config, const CaseStudyCurves& curves,
   t.add("predicted_baseline_db", density_db(b.predicted_density));
   t.add("pes_ddob_db", density_db(d.spectrum.density));
   t.add("predicted_ddob_db", density_db(d.predicted_density));
-  const PlotAxis x{kFrequency, false, 0.0, 0.5 * config.sample_rate_hz};
+  const PlotAxis x{kFrequencyAxisLabel, false, 0.0, 0.5 * config.sample_rate_hz};
   const PlotAxis y{"PSD [dB re 1 nm^2/Hz]"};
   Figure f;
   f.name = "fig7_pes_spectra";
@@ -188,8 +190,13 @@ void q_filters(const CaseStudyConfig& config, const LoopAnalysis& loop,
   Figure f;
   f.name = "q_filters";
   f.title = "Optimal Q filters";
-  PlotPanel p{
-      "", "frequency_hz", log_frequency_axis(loop), PlotAxis{kMagnitude}, {}, "bottom center", {}};
+  PlotPanel p{"",
+              "frequency_hz",
+              log_frequency_axis(loop),
+              PlotAxis{kMagnitudeAxisLabel},
+              {},
+              "bottom center",
+              {}};
   if (config.q1.enabled) {
     t.add("q1_db", db(loop.q1));
     p.series.push_back({"q1_db", "Q_1 (VCM), " + hz_label(config.q1.center_hz) + " Hz / " +
@@ -234,7 +241,7 @@ void mu_and_weights(const CaseStudyConfig& config, const LoopAnalysis& loop,
   f.panels.push_back({"|W_i| = max(scale |P_i/P̂_i - 1|, floor)",
                       "frequency_hz",
                       log_frequency_axis(loop),
-                      PlotAxis{kMagnitude},
+                      PlotAxis{kMagnitudeAxisLabel},
                       {{"w1_db", "|W_1| (VCM)"}, {"w2_db", "|W_2| (MA)", LineDash::dashed}},
                       "top left",
                       {}});

@@ -14,7 +14,7 @@
 namespace qshape::experiments {
 namespace {
 
-constexpr int kSteps = 8;
+constexpr int kIeejCaseStudySteps = 8;
 
 }  // namespace
 
@@ -27,7 +27,7 @@ IeejCaseStudySummary run_ieej_case_study(const CaseStudyConfig& config,
     throw std::invalid_argument(config.locate("plant.model") +
                                 ": expected \"ieej_benchmark\" for the benchmark case");
   auto report = [&progress](int step, const std::string& message) {
-    if (progress) progress(CaseStudyProgress{step, kSteps, message});
+    if (progress) progress(CaseStudyProgress{step, kIeejCaseStudySteps, message});
   };
   IeejCaseStudySummary summary;
   summary.config_source = config.locations.count("plant.model") != 0

@@ -9,9 +9,6 @@
 namespace qshape::experiments {
 namespace {
 
-const std::string kFrequency = "Frequency [Hz]";
-const std::string kMagnitude = "Magnitude [dB]";
-
 std::string number_label(double v, int precision = 4) {
   std::ostringstream s;
   s.precision(precision);
@@ -37,7 +34,7 @@ PlotSeries line(std::string column, std::string label, LineDash dash = LineDash:
 }
 
 PlotAxis log_axis(const IeejFrequencyGrid& g) {
-  return PlotAxis{kFrequency, true, g.f_hz[0], g.f_hz[g.f_hz.size() - 1]};
+  return PlotAxis{kFrequencyAxisLabel, true, g.f_hz[0], g.f_hz[g.f_hz.size() - 1]};
 }
 
 std::vector<double> centres(const IeejCaseStudySummary& s) {
@@ -59,7 +56,8 @@ void pes_spectra(const CaseStudyConfig& config, const IeejCurves& c,
   t.add("pes_baseline_db", density_db(b.spectrum.density));
   PlotPanel p{"",
               "frequency_hz",
-              PlotAxis{kFrequency, true, b.spectrum.frequency_hz[1], b.spectrum.frequency_hz[bins]},
+              PlotAxis{kFrequencyAxisLabel, true, b.spectrum.frequency_hz[1],
+                       b.spectrum.frequency_hz[bins]},
               axis("PSD [dB re 1 nm^2/Hz]"),
               {line("pes_baseline_db", "baseline (Cd, Fm of the benchmark), 3{/Symbol s} = " +
                                            number_label(b.pes_3sigma_nm, 3) + " nm")},
@@ -142,7 +140,7 @@ void sensitivity(const CaseStudyConfig& config, const IeejCurves& c,
   f.panels.push_back({"",
                       "frequency_hz",
                       log_axis(*c.grid),
-                      axis(kMagnitude),
+                      axis(kMagnitudeAxisLabel),
                       {line("s_baseline_db", "baseline"),
                        line("s_ddob_db", "VCM DDOB + PZT DDOB", LineDash::dashed)},
                       "bottom right",
@@ -154,7 +152,8 @@ void q_filters(const CaseStudyConfig& config, const IeejCurves& c,
                const std::filesystem::path& out_dir, WrittenFiles& written) {
   DataTable t;
   t.add("frequency_hz", c.grid->f_hz);
-  PlotPanel p{"", "frequency_hz", log_axis(*c.grid), axis(kMagnitude), {}, "bottom center", {}};
+  PlotPanel p{"", "frequency_hz", log_axis(*c.grid), axis(kMagnitudeAxisLabel), {}, "bottom center",
+              {}};
   const IeejCaseStudySummary& s = *c.summary;
   if (c.q1.size() > 0) {
     t.add("q1_db", filters::magnitude_db(c.q1));

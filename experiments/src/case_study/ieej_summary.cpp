@@ -6,27 +6,24 @@
 #include <nlohmann/json.hpp>
 
 #include "case_study/ieej_case_study.hpp"
+#include "output/json_number.hpp"
 
 namespace qshape::experiments {
 namespace {
-
-nlohmann::json number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
 
 nlohmann::json band_json(const IeejBand& b, const QFilterSummary& q) {
   nlohmann::json j = {{"enabled", b.enabled},
                       {"center_hz", b.center_hz},
                       {"bandwidth_hz", b.bandwidth_hz},
                       {"automatic", b.automatic},
-                      {"pes_density_at_center_db", number(b.peak_psd_db)},
+                      {"pes_density_at_center_db", json_number(b.peak_psd_db)},
                       {"q_status", q.status},
                       {"n_k", q.n_k},
                       {"delay", q.delay},
-                      {"gamma", number(q.gamma)},
-                      {"db_dc", number(q.db_dc)},
-                      {"db_nyquist", number(q.db_nyquist)},
-                      {"hinf_sensitivity_factor", number(q.hinf_sensitivity_factor)},
+                      {"gamma", json_number(q.gamma)},
+                      {"db_dc", json_number(q.db_dc)},
+                      {"db_nyquist", json_number(q.db_nyquist)},
+                      {"hinf_sensitivity_factor", json_number(q.hinf_sensitivity_factor)},
                       {"verification", q.verification}};
   if (b.automatic) j["search_range_hz"] = {b.search_low_hz, b.search_high_hz};
   return j;
@@ -34,7 +31,7 @@ nlohmann::json band_json(const IeejBand& b, const QFilterSummary& q) {
 
 // 20 log10 |S| at a DDOB centre with and without the DDOBs (null for a disabled channel).
 nlohmann::json at_center(const SensitivityAt& s) {
-  return {{"baseline", number(s.baseline_db)}, {"ddob", number(s.ddob_db)}};
+  return {{"baseline", json_number(s.baseline_db)}, {"ddob", json_number(s.ddob_db)}};
 }
 
 std::string verdict(const IeejLoopPoles& p) {
@@ -61,10 +58,10 @@ std::string ieej_summary_json(const IeejCaseStudySummary& s, const CaseStudyConf
       {"pes_ratio", "pes_3sigma baseline / with DDOB (> 1: the DDOBs reduce the PES)"}};
   j["nominal_models"] = {{"m1", s.m1},
                          {"m2", s.m2},
-                         {"p1_hat_max_relative_error", number(s.p1_hat_max_relative_error)},
+                         {"p1_hat_max_relative_error", json_number(s.p1_hat_max_relative_error)},
                          {"p1_hat_band_hz", s.p1_hat_band_hz},
                          {"p1_hat_zeros_replaced", s.p1_hat_zeros_replaced},
-                         {"p2_hat_max_relative_error", number(s.p2_hat_max_relative_error)},
+                         {"p2_hat_max_relative_error", json_number(s.p2_hat_max_relative_error)},
                          {"p2_hat_band_hz", s.p2_hat_band_hz},
                          {"p2_hat_zeros_replaced", s.p2_hat_zeros_replaced}};
   j["band_rule"] =
@@ -78,43 +75,44 @@ std::string ieej_summary_json(const IeejCaseStudySummary& s, const CaseStudyConf
                    {"explanation", s.theorem1_statement.explanation},
                    {"verdict", s.theorem1_verdict},
                    {"messages", s.theorem1_messages},
-                   {"spectral_radius", number(s.theorem1_spectral_radius)},
+                   {"spectral_radius", json_number(s.theorem1_spectral_radius)},
                    {"description", "loop with P = P̂ (the nominal models), Theorem 1"}};
   j["weights"] = {{"definition", "|W_i(f)| = max(scale * |G_i/P̂_i - 1|, floor), G_i of each case"},
                   {"scale", config.weight_scale},
                   {"floor", config.weight_floor}};
   nlohmann::json cases = nlohmann::json::array();
   for (const IeejCaseRow& r : s.cases) {
-    cases.push_back({{"case", r.name},
-                     {"vcm_freq_factor", r.vcm_freq_factor},
-                     {"pzt_freq_factor", r.pzt_freq_factor},
-                     {"pzt_gain", r.pzt_gain},
-                     {"simulated_with_ddob", r.simulated},
-                     {"pes_3sigma_baseline", number(r.pes_3sigma_baseline_nm)},
-                     {"pes_3sigma_ddob", number(r.pes_3sigma_ddob_nm)},
-                     {"pes_ratio", number(r.pes_ratio)},
-                     {"position_3sigma_baseline", number(r.position_3sigma_baseline_nm)},
-                     {"position_3sigma_ddob", number(r.position_3sigma_ddob_nm)},
-                     {"position_3sigma_baseline_percent_track",
-                      number(100.0 * r.position_3sigma_baseline_nm / config.ieej.track_pitch_nm)},
-                     {"position_3sigma_ddob_percent_track",
-                      number(100.0 * r.position_3sigma_ddob_nm / config.ieej.track_pitch_nm)},
-                     {"pzt_max_baseline", number(r.pzt_max_baseline_nm)},
-                     {"pzt_max_ddob", number(r.pzt_max_ddob_nm)},
-                     {"stable", r.stable},
-                     {"stability_verdict", verdict(r.ddob_poles)},
-                     {"spectral_radius", number(r.ddob_poles.spectral_radius)},
-                     {"spectral_radius_without_copy_poles",
-                      number(r.ddob_poles.spectral_radius_without_copies)},
-                     {"copy_poles_at_one", r.ddob_poles.copy_poles},
-                     {"other_poles_on_or_outside_unit_circle", r.ddob_poles.poles_on_or_outside},
-                     {"baseline_stability_verdict", verdict(r.baseline_poles)},
-                     {"baseline_spectral_radius", number(r.baseline_poles.spectral_radius)},
-                     {"mu_peak", number(r.mu_peak)},
-                     {"mu_peak_hz", number(r.mu_peak_hz)},
-                     {"mu_baseline_peak", number(r.mu_baseline_peak)},
-                     {"sensitivity_at_centers_db",
-                      {{"vcm_ddob", at_center(r.s_at_q1)}, {"pzt_ddob", at_center(r.s_at_q2)}}}});
+    cases.push_back(
+        {{"case", r.name},
+         {"vcm_freq_factor", r.vcm_freq_factor},
+         {"pzt_freq_factor", r.pzt_freq_factor},
+         {"pzt_gain", r.pzt_gain},
+         {"simulated_with_ddob", r.simulated},
+         {"pes_3sigma_baseline", json_number(r.pes_3sigma_baseline_nm)},
+         {"pes_3sigma_ddob", json_number(r.pes_3sigma_ddob_nm)},
+         {"pes_ratio", json_number(r.pes_ratio)},
+         {"position_3sigma_baseline", json_number(r.position_3sigma_baseline_nm)},
+         {"position_3sigma_ddob", json_number(r.position_3sigma_ddob_nm)},
+         {"position_3sigma_baseline_percent_track",
+          json_number(100.0 * r.position_3sigma_baseline_nm / config.ieej.track_pitch_nm)},
+         {"position_3sigma_ddob_percent_track",
+          json_number(100.0 * r.position_3sigma_ddob_nm / config.ieej.track_pitch_nm)},
+         {"pzt_max_baseline", json_number(r.pzt_max_baseline_nm)},
+         {"pzt_max_ddob", json_number(r.pzt_max_ddob_nm)},
+         {"stable", r.stable},
+         {"stability_verdict", verdict(r.ddob_poles)},
+         {"spectral_radius", json_number(r.ddob_poles.spectral_radius)},
+         {"spectral_radius_without_copy_poles",
+          json_number(r.ddob_poles.spectral_radius_without_copies)},
+         {"copy_poles_at_one", r.ddob_poles.copy_poles},
+         {"other_poles_on_or_outside_unit_circle", r.ddob_poles.poles_on_or_outside},
+         {"baseline_stability_verdict", verdict(r.baseline_poles)},
+         {"baseline_spectral_radius", json_number(r.baseline_poles.spectral_radius)},
+         {"mu_peak", json_number(r.mu_peak)},
+         {"mu_peak_hz", json_number(r.mu_peak_hz)},
+         {"mu_baseline_peak", json_number(r.mu_baseline_peak)},
+         {"sensitivity_at_centers_db",
+          {{"vcm_ddob", at_center(r.s_at_q1)}, {"pzt_ddob", at_center(r.s_at_q2)}}}});
   }
   j["cases"] = cases;
   j["simulation"] = {{"samples", config.samples},

@@ -7,13 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "case_study/case_study.hpp"
+#include "output/json_number.hpp"
 
 namespace qshape::experiments {
 namespace {
-
-nlohmann::json number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
 
 nlohmann::json q_json(const QFilterSummary& q) {
   return {{"center_hz", q.center_hz},
@@ -21,10 +18,10 @@ nlohmann::json q_json(const QFilterSummary& q) {
           {"delay", q.delay},
           {"n_k", q.n_k},
           {"status", q.status},
-          {"gamma", number(q.gamma)},
-          {"db_dc", number(q.db_dc)},
-          {"db_nyquist", number(q.db_nyquist)},
-          {"hinf_sensitivity_factor", number(q.hinf_sensitivity_factor)},
+          {"gamma", json_number(q.gamma)},
+          {"db_dc", json_number(q.db_dc)},
+          {"db_nyquist", json_number(q.db_nyquist)},
+          {"hinf_sensitivity_factor", json_number(q.hinf_sensitivity_factor)},
           {"verification", q.verification}};
 }
 
@@ -33,19 +30,19 @@ nlohmann::json q_json(const QFilterSummary& q) {
 std::string summary_json(const CaseStudySummary& s, const CaseStudyConfig& config) {
   nlohmann::json j;
   // The acceptance keys of the case study (tests/experiments/case_study_test.cpp).
-  j["pes_3sigma_baseline"] = number(s.pes_3sigma_baseline);
-  j["pes_3sigma_ddob"] = number(s.pes_3sigma_ddob);
-  j["pes_reduction_ratio"] = number(s.pes_reduction_ratio);
+  j["pes_3sigma_baseline"] = json_number(s.pes_3sigma_baseline);
+  j["pes_3sigma_ddob"] = json_number(s.pes_3sigma_ddob);
+  j["pes_reduction_ratio"] = json_number(s.pes_reduction_ratio);
   nlohmann::json sens = nlohmann::json::object();
   for (const auto& [hz, v] : s.sensitivity_db)
-    sens[hz] = {{"baseline", number(v.baseline_db)}, {"ddob", number(v.ddob_db)}};
+    sens[hz] = {{"baseline", json_number(v.baseline_db)}, {"ddob", json_number(v.ddob_db)}};
   j["sensitivity_db"] = sens;
-  j["q1_db_dc"] = number(s.q1.db_dc);
-  j["q1_db_nyquist"] = number(s.q1.db_nyquist);
-  j["q2_db_dc"] = number(s.q2.db_dc);
-  j["q2_db_nyquist"] = number(s.q2.db_nyquist);
+  j["q1_db_dc"] = json_number(s.q1.db_dc);
+  j["q1_db_nyquist"] = json_number(s.q1.db_nyquist);
+  j["q2_db_dc"] = json_number(s.q2.db_dc);
+  j["q2_db_nyquist"] = json_number(s.q2.db_nyquist);
   j["stable"] = s.stable;
-  j["mu_peak"] = number(s.mu_peak);
+  j["mu_peak"] = json_number(s.mu_peak);
   j["figures"] = s.figures;
   // Details.
   j["config_source"] = s.config_source;
@@ -53,13 +50,13 @@ std::string summary_json(const CaseStudySummary& s, const CaseStudyConfig& confi
   j["units"] = {{"pes", "nm"}, {"frequency", "Hz"}, {"magnitude", "dB"}};
   j["nominal_models"] = {{"m1", s.m1},
                          {"m2", s.m2},
-                         {"p1_hat_max_relative_error", number(s.p1_hat_max_relative_error)},
+                         {"p1_hat_max_relative_error", json_number(s.p1_hat_max_relative_error)},
                          {"p1_hat_band_hz", s.p1_hat_band_hz},
-                         {"p2_hat_max_relative_error", number(s.p2_hat_max_relative_error)},
+                         {"p2_hat_max_relative_error", json_number(s.p2_hat_max_relative_error)},
                          {"p2_hat_band_hz", s.p2_hat_band_hz}};
-  j["baseline_loop"] = {{"crossover_hz", number(s.baseline_crossover_hz)},
-                        {"phase_margin_deg", number(s.baseline_phase_margin_deg)},
-                        {"gain_margin_db", number(s.baseline_gain_margin_db)}};
+  j["baseline_loop"] = {{"crossover_hz", json_number(s.baseline_crossover_hz)},
+                        {"phase_margin_deg", json_number(s.baseline_phase_margin_deg)},
+                        {"gain_margin_db", json_number(s.baseline_gain_margin_db)}};
   j["q1"] = q_json(s.q1);
   j["q2"] = q_json(s.q2);
   // `stable` (above) is the first of the two judgements; both are spelled out here.
@@ -72,24 +69,24 @@ std::string summary_json(const CaseStudySummary& s, const CaseStudyConfig& confi
                      "implemented_loop"},
                     {"verdict", filters::to_string(s.stability_verdict)},
                     {"messages", s.stability_messages},
-                    {"closed_loop_spectral_radius", number(s.closed_loop_spectral_radius)}};
-  j["mu_peak_hz"] = number(s.mu_peak_hz);
+                    {"closed_loop_spectral_radius", json_number(s.closed_loop_spectral_radius)}};
+  j["mu_peak_hz"] = json_number(s.mu_peak_hz);
   j["weights"] = {{"definition", "|W_i(f)| = max(scale * |P_i/P̂_i - 1|, floor)"},
                   {"scale", config.weight_scale},
                   {"floor", config.weight_floor},
-                  {"w1_peak", number(s.w1_peak)},
-                  {"w2_peak", number(s.w2_peak)}};
-  j["sensitivity_peak_db"] = {{"baseline", number(s.sensitivity_peak_db_baseline)},
-                              {"ddob", number(s.sensitivity_peak_db_ddob)},
-                              {"ddob_hz", number(s.sensitivity_peak_hz_ddob)}};
+                  {"w1_peak", json_number(s.w1_peak)},
+                  {"w2_peak", json_number(s.w2_peak)}};
+  j["sensitivity_peak_db"] = {{"baseline", json_number(s.sensitivity_peak_db_baseline)},
+                              {"ddob", json_number(s.sensitivity_peak_db_ddob)},
+                              {"ddob_hz", json_number(s.sensitivity_peak_hz_ddob)}};
   j["spectrum_check"] = {
       {"description",
        "Welch PES spectrum vs |S|^2 x disturbance spectrum; fraction of bins outside the 99.9% "
        "chi-square interval"},
       {"checked_bins", s.spectrum_check_bins},
-      {"degrees_of_freedom", number(s.welch_degrees_of_freedom)},
-      {"outside_fraction_baseline", number(s.spectrum_check_outside_baseline)},
-      {"outside_fraction_ddob", number(s.spectrum_check_outside_ddob)}};
+      {"degrees_of_freedom", json_number(s.welch_degrees_of_freedom)},
+      {"outside_fraction_baseline", json_number(s.spectrum_check_outside_baseline)},
+      {"outside_fraction_ddob", json_number(s.spectrum_check_outside_ddob)}};
   j["disturbance"] = {{"seed", config.disturbance.seed},
                       {"samples", config.samples},
                       {"settle_samples", config.settle_samples}};

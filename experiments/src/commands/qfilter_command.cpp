@@ -19,6 +19,7 @@
 
 #include "commands/commands.hpp"
 #include "commands/constraint_input.hpp"
+#include "output/json_number.hpp"
 #include "qshape/filters/qdesign/closed_form.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/qdesign/qfilter_memory.hpp"
@@ -29,6 +30,7 @@
 namespace qshape::cli {
 namespace {
 
+using experiments::json_number;
 using filters::FrequencyBound;
 using filters::QFilterDesign;
 using filters::QFilterSpec;
@@ -172,10 +174,6 @@ void export_sdpa(const QFilterArguments& args, const QFilterSpec& spec) {
   if (!out) throw std::invalid_argument("--export-sdpa " + args.export_sdpa + ": write error");
 }
 
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
 nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smallest_nk) {
   const auto& v = d.verification;
   nlohmann::json constraints = nlohmann::json::array();
@@ -183,7 +181,7 @@ nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smal
     constraints.push_back({{"kind", c.kind},
                            {"hz", c.hz},
                            {"limit_db", c.limit_db},
-                           {"achieved_db", number_or_null(c.achieved_db)},
+                           {"achieved_db", json_number(c.achieved_db)},
                            {"check", std::string(filters::to_string(c.outcome))}});
   if (!filters::has_design(d.status))
     for (const auto& b : spec.bounds) {
@@ -208,10 +206,10 @@ nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smal
       {"m", spec.delay},
       {"nk", spec.fir_order},
       {"objective", spec.objective == filters::QFilterObjective::k_hinf ? "k" : "sensitivity"},
-      {"gamma", number_or_null(d.gamma)},
-      {"hinf_k", filters::has_design(d.status) ? number_or_null(v.hinf_k) : nullptr},
+      {"gamma", json_number(d.gamma)},
+      {"hinf_k", filters::has_design(d.status) ? json_number(v.hinf_k) : nullptr},
       {"hinf_sensitivity_factor",
-       filters::has_design(d.status) ? number_or_null(v.hinf_sensitivity_factor) : nullptr},
+       filters::has_design(d.status) ? json_number(v.hinf_sensitivity_factor) : nullptr},
       {"constraints", constraints},
       {"taps", taps},
       {"q_num", num},
@@ -226,14 +224,14 @@ nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smal
   if (filters::has_design(d.status)) {
     out["verification"] = {
         {"overall", std::string(filters::to_string(v.overall()))},
-        {"hinf_k_relative_error", number_or_null(v.hinf_k_relative_error)},
+        {"hinf_k_relative_error", json_number(v.hinf_k_relative_error)},
         {"hinf_k_check", std::string(filters::to_string(v.hinf_k_check))},
         {"objective_check", std::string(filters::to_string(v.objective_check))},
         {"constraints_check", std::string(filters::to_string(v.constraints_check))},
-        {"causality_residual", number_or_null(v.causality_residual)},
+        {"causality_residual", json_number(v.causality_residual)},
         {"causality_check", std::string(filters::to_string(v.causality_check))},
         {"lmi_certificate", std::string(filters::to_string(v.lmi_certificate))},
-        {"lmi_max_eigenvalue", number_or_null(v.lmi_max_eigenvalue)},
+        {"lmi_max_eigenvalue", json_number(v.lmi_max_eigenvalue)},
         {"lmi_check", std::string(filters::to_string(v.lmi_check))}};
   }
   if (smallest_nk >= -1)

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/commands.hpp"
+#include "output/json_number.hpp"
 #include "qshape/solver/io/problem_file.hpp"
 #include "qshape/solver/solve.hpp"
 
@@ -18,6 +19,7 @@ namespace qshape::cli {
 namespace {
 
 namespace io = qshape::solver::io;
+using experiments::json_number;
 using solver::BackendKind;
 using solver::SolverStatus;
 
@@ -50,14 +52,9 @@ solver::Options make_options(const SolveArguments& args) {
   return options;
 }
 
-// Objectives of the file's convention; infeasible statuses carry NaN objectives (JSON null).
-nlohmann::json number_or_null(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
 nlohmann::json to_json(const io::ProblemFile& file, const solver::SolveResult& result) {
   nlohmann::json dimacs = nlohmann::json::array();
-  for (const double e : result.dimacs_errors) dimacs.push_back(number_or_null(e));
+  for (const double e : result.dimacs_errors) dimacs.push_back(json_number(e));
   const solver::SolveTimings& t = result.timings;
   const nlohmann::json timings = {
       {"setup_s", t.setup_s},
@@ -73,9 +70,9 @@ nlohmann::json to_json(const io::ProblemFile& file, const solver::SolveResult& r
       {"file", file.problem.name},
       {"status", std::string(solver::to_string(result.status))},
       {"objective_primal",
-       number_or_null(io::objective_in_file_convention(file, result.objective_primal))},
+       json_number(io::objective_in_file_convention(file, result.objective_primal))},
       {"objective_dual",
-       number_or_null(io::objective_in_file_convention(file, result.objective_dual))},
+       json_number(io::objective_in_file_convention(file, result.objective_dual))},
       {"iterations", result.iterations},
       {"solve_time_s", result.solve_time_s},
       {"timings", timings},

@@ -23,8 +23,12 @@ struct PlotSeries {
   std::optional<int> color_index{};  // gnuplot linecolor index; default: the series' position
 };
 
+// The axis labels every frequency-response figure shares.
+inline const std::string kFrequencyAxisLabel = "Frequency [Hz]";
+inline const std::string kMagnitudeAxisLabel = "Magnitude [dB]";
+
 struct PlotAxis {
-  std::string label;  // e.g. "Frequency [Hz]", "Magnitude [dB]"
+  std::string label;  // e.g. kFrequencyAxisLabel
   bool log_scale = false;
   std::optional<double> min{};
   std::optional<double> max{};

@@ -5,16 +5,13 @@
 #include <complex>
 #include <numbers>
 
+#include "output/json_number.hpp"
 #include "qshape/filters/systems/frequency_response.hpp"
 
 namespace qshape::experiments {
 namespace {
 
 using Json = nlohmann::json;
-
-Json number(double v) {
-  return std::isfinite(v) ? Json(v) : Json(nullptr);
-}
 
 double db(double magnitude) {
   return 20.0 * std::log10(magnitude);
@@ -29,17 +26,18 @@ void q_metrics(const std::string& prefix, const std::optional<filters::QFilterDe
     out[prefix + name] = nullptr;
   out[prefix + "_status"] = summary.status;  // "disabled" without a design
   if (!design) return;
-  out[prefix + "_gamma"] = number(design->gamma);
-  out[prefix + "_hinf_sensitivity_factor"] = number(design->verification.hinf_sensitivity_factor);
-  out[prefix + "_db_dc"] = number(summary.db_dc);
-  out[prefix + "_db_nyquist"] = number(summary.db_nyquist);
+  out[prefix + "_gamma"] = json_number(design->gamma);
+  out[prefix + "_hinf_sensitivity_factor"] =
+      json_number(design->verification.hinf_sensitivity_factor);
+  out[prefix + "_db_dc"] = json_number(summary.db_dc);
+  out[prefix + "_db_nyquist"] = json_number(summary.db_nyquist);
   if (other_hz > 0.0)
-    out[prefix + "_db_other_center"] =
-        number(db(std::abs(design->q.evaluate(2.0 * std::numbers::pi * other_hz * sample_time))));
+    out[prefix + "_db_other_center"] = json_number(
+        db(std::abs(design->q.evaluate(2.0 * std::numbers::pi * other_hz * sample_time))));
   double margin = -INFINITY;
   for (const auto& c : design->verification.constraints)
     margin = std::max(margin, c.achieved_db - c.limit_db);
-  out[prefix + "_constraint_margin_db"] = number(margin);
+  out[prefix + "_constraint_margin_db"] = json_number(margin);
   out[prefix + "_iterations"] = design->iterations;
   out[prefix + "_solve_time_s"] = design->solve_time_s;
 }
@@ -48,9 +46,9 @@ void q_metrics(const std::string& prefix, const std::optional<filters::QFilterDe
 void centre_metrics(const std::string& prefix, const SensitivityAt* at, Json& out) {
   out[prefix + "_depth_db"] = out[prefix + "_s_ddob_db"] = out[prefix + "_s_baseline_db"] = nullptr;
   if (at == nullptr) return;
-  out[prefix + "_depth_db"] = number(at->ddob_db - at->baseline_db);
-  out[prefix + "_s_ddob_db"] = number(at->ddob_db);
-  out[prefix + "_s_baseline_db"] = number(at->baseline_db);
+  out[prefix + "_depth_db"] = json_number(at->ddob_db - at->baseline_db);
+  out[prefix + "_s_ddob_db"] = json_number(at->ddob_db);
+  out[prefix + "_s_baseline_db"] = json_number(at->baseline_db);
 }
 
 const SensitivityAt* paper_centre(const QChannelConfig& channel, const CaseStudySummary& summary) {
@@ -72,8 +70,8 @@ void amplification_metrics(const Eigen::VectorXd& f_hz, const Eigen::VectorXcd& 
     }
   }
   if (f_hz.size() > 0) {
-    out["peak_db"] = number(db(largest));
-    out["peak_hz"] = number(f_hz[peak]);
+    out["peak_db"] = json_number(db(largest));
+    out["peak_hz"] = json_number(f_hz[peak]);
   }
 }
 
@@ -92,9 +90,9 @@ Json run_metrics(const CaseStudyConfig& config, const CaseStudyComputation& comp
   Json out = null_metrics();
   out["stable"] = s.stable;
   out["stability_verdict"] = filters::to_string(s.stability_verdict);
-  out["spectral_radius"] = number(s.closed_loop_spectral_radius);
-  out["mu_peak"] = number(s.mu_peak);
-  out["mu_peak_hz"] = number(s.mu_peak_hz);
+  out["spectral_radius"] = json_number(s.closed_loop_spectral_radius);
+  out["mu_peak"] = json_number(s.mu_peak);
+  out["mu_peak_hz"] = json_number(s.mu_peak_hz);
   const bool both = config.q1.enabled && config.q2.enabled;
   const double ts = config.sample_time();
   q_metrics("q1", computed.q1, s.q1, both ? config.q2.center_hz : 0.0, ts, out);
@@ -104,13 +102,13 @@ Json run_metrics(const CaseStudyConfig& config, const CaseStudyComputation& comp
   centre_metrics("q1", paper_centre(config.q1, s), out);
   centre_metrics("q2", paper_centre(config.q2, s), out);
   if (!simulated) return out;
-  out["pes_3sigma_baseline"] = number(s.pes_3sigma_baseline);
-  out["pes_3sigma_ddob"] = number(s.pes_3sigma_ddob);
-  out["pes_reduction_ratio"] = number(s.pes_reduction_ratio);
-  out["spectrum_outside_ddob"] = number(s.spectrum_check_outside_ddob);
-  out["s_peak_db_ddob"] = number(s.sensitivity_peak_db_ddob);
-  out["s_peak_hz_ddob"] = number(s.sensitivity_peak_hz_ddob);
-  out["s_peak_db_baseline"] = number(s.sensitivity_peak_db_baseline);
+  out["pes_3sigma_baseline"] = json_number(s.pes_3sigma_baseline);
+  out["pes_3sigma_ddob"] = json_number(s.pes_3sigma_ddob);
+  out["pes_reduction_ratio"] = json_number(s.pes_reduction_ratio);
+  out["spectrum_outside_ddob"] = json_number(s.spectrum_check_outside_ddob);
+  out["s_peak_db_ddob"] = json_number(s.sensitivity_peak_db_ddob);
+  out["s_peak_hz_ddob"] = json_number(s.sensitivity_peak_hz_ddob);
+  out["s_peak_db_baseline"] = json_number(s.sensitivity_peak_db_baseline);
   amplification_metrics(computed.loop.f_hz, computed.loop.s_ddob, computed.loop.s_baseline, out);
   return out;
 }
@@ -121,10 +119,10 @@ Json run_metrics(const IeejNominalDesign& nominal, const IeejCaseAnalysis& analy
   Json out = null_metrics();
   out["stable"] = row.stable;
   out["stability_verdict"] = filters::to_string(row.ddob_poles.verdict);
-  out["spectral_radius"] = number(row.ddob_poles.spectral_radius);
-  out["mu_peak"] = number(row.mu_peak);
-  out["mu_peak_hz"] = number(row.mu_peak_hz);
-  out["mu_baseline_peak"] = number(row.mu_baseline_peak);
+  out["spectral_radius"] = json_number(row.ddob_poles.spectral_radius);
+  out["mu_peak"] = json_number(row.mu_peak);
+  out["mu_peak_hz"] = json_number(row.mu_peak_hz);
+  out["mu_baseline_peak"] = json_number(row.mu_baseline_peak);
   const bool both = d.band1.enabled && d.band2.enabled;
   const double ts = nominal.models.sample_time;
   q_metrics("q1", d.q1, nominal.q1, both ? d.band2.center_hz : 0.0, ts, out);
@@ -134,21 +132,21 @@ Json run_metrics(const IeejNominalDesign& nominal, const IeejCaseAnalysis& analy
   centre_metrics("q1", d.band1.enabled ? &row.s_at_q1 : nullptr, out);
   centre_metrics("q2", d.band2.enabled ? &row.s_at_q2 : nullptr, out);
   // The baseline loop is the benchmark's own (stable): its run is there in every case.
-  out["pes_3sigma_baseline"] = number(row.pes_3sigma_baseline_nm);
-  out["position_3sigma_baseline"] = number(row.position_3sigma_baseline_nm);
-  out["pzt_max_baseline"] = number(row.pzt_max_baseline_nm);
+  out["pes_3sigma_baseline"] = json_number(row.pes_3sigma_baseline_nm);
+  out["position_3sigma_baseline"] = json_number(row.position_3sigma_baseline_nm);
+  out["pzt_max_baseline"] = json_number(row.pzt_max_baseline_nm);
   if (!row.simulated) return out;
-  out["pes_3sigma_ddob"] = number(row.pes_3sigma_ddob_nm);
-  out["pes_reduction_ratio"] = number(row.pes_ratio);
-  out["position_3sigma_ddob"] = number(row.position_3sigma_ddob_nm);
-  out["pzt_max_ddob"] = number(row.pzt_max_ddob_nm);
+  out["pes_3sigma_ddob"] = json_number(row.pes_3sigma_ddob_nm);
+  out["pes_reduction_ratio"] = json_number(row.pes_ratio);
+  out["position_3sigma_ddob"] = json_number(row.position_3sigma_ddob_nm);
+  out["pzt_max_ddob"] = json_number(row.pzt_max_ddob_nm);
   const Eigen::VectorXd sd = filters::magnitude_db(analysis.s_ddob);
   const Eigen::VectorXd sb = filters::magnitude_db(analysis.s_baseline);
   Eigen::Index peak = 0;
   if (sd.size() > 0) {
-    out["s_peak_db_ddob"] = number(sd.maxCoeff(&peak));
-    out["s_peak_hz_ddob"] = number(nominal.grid.f_hz[peak]);
-    out["s_peak_db_baseline"] = number(sb.maxCoeff());
+    out["s_peak_db_ddob"] = json_number(sd.maxCoeff(&peak));
+    out["s_peak_hz_ddob"] = json_number(nominal.grid.f_hz[peak]);
+    out["s_peak_db_baseline"] = json_number(sb.maxCoeff());
   }
   amplification_metrics(nominal.grid.f_hz, analysis.s_ddob, analysis.s_baseline, out);
   return out;

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "support/argument_checks.hpp"
+
 namespace qshape::filters::fit {
 
 const char* to_string(FitStatus status) {
@@ -19,9 +21,7 @@ const char* to_string(FitStatus status) {
 }
 
 namespace {
-void require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument(message);
-}
+using filters::detail::require;
 }  // namespace
 
 void FitOptions::validate() const {

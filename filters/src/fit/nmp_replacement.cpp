@@ -7,17 +7,16 @@
 #include "fit/ceres_support.hpp"
 #include "fit/fit_common.hpp"
 #include "fit/section_product.hpp"
+#include "support/argument_checks.hpp"
 
 namespace qshape::filters::fit {
 
 namespace {
 
+using filters::detail::require;
+
 using detail::BandData;
 using detail::SectionProduct;
-
-void require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument(message);
-}
 
 // r_k = c_k (q^m g F(q) Z(q) R(q) / D(q) - h_k) with F the fixed (moved, not optimised) zeros,
 // Z the free zeros and R the moved zeros when they are optimised. Parameter blocks: [g],

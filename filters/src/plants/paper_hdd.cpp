@@ -8,13 +8,13 @@
 
 #include "qshape/filters/systems/discretize.hpp"
 
+#include "support/argument_checks.hpp"
+
 namespace qshape::filters::plants {
 
 namespace {
 
-void require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument(message);
-}
+using filters::detail::require;
 
 ContinuousStateSpace vcm_model(const PaperHddParameters& p) {
   ModalModel model;

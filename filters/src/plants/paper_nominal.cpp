@@ -7,13 +7,13 @@
 
 #include "qshape/filters/systems/frequency_response.hpp"
 
+#include "support/argument_checks.hpp"
+
 namespace qshape::filters::plants {
 
 namespace {
 
-void require(bool ok, const std::string& message) {
-  if (!ok) throw std::invalid_argument(message);
-}
+using filters::detail::require;
 
 double pole_at(double f_hz, double ts) {
   return std::exp(-2.0 * std::numbers::pi * f_hz * ts);

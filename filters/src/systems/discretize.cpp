@@ -8,17 +8,12 @@
 #include <Eigen/LU>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "support/argument_checks.hpp"
+
 namespace qshape::filters {
 namespace {
 
 using Eigen::MatrixXd;
-
-void require_sample_time(double ts) {
-  if (!std::isfinite(ts) || ts <= 0.0) {
-    throw std::invalid_argument("sample_time: must be finite and > 0 seconds, got " +
-                                std::to_string(ts));
-  }
-}
 
 // Van Loan: exp([A B; 0 0] t) = [e^{At}, int_0^t e^{As} ds B; 0, I].
 struct HoldIntegrals {
@@ -38,7 +33,7 @@ HoldIntegrals hold_integrals(const MatrixXd& a, const MatrixXd& b, double t) {
 }  // namespace
 
 StateSpace discretize_zoh(const ContinuousStateSpace& sys, double sample_time, double input_delay) {
-  require_sample_time(sample_time);
+  detail::require_positive_sample_time(sample_time);
   if (!std::isfinite(input_delay) || input_delay < 0.0) {
     throw std::invalid_argument("input_delay: must be finite and >= 0 seconds");
   }
@@ -99,7 +94,7 @@ StateSpace discretize_zoh(const ContinuousStateSpace& sys, double sample_time, d
 
 StateSpace discretize_tustin(const ContinuousStateSpace& sys, double sample_time,
                              std::optional<double> prewarp_hz) {
-  require_sample_time(sample_time);
+  detail::require_positive_sample_time(sample_time);
   // s = (2/h) (z-1)/(z+1); pre-warping replaces Ts by h = 2 tan(w_p Ts/2) / w_p.
   double h = sample_time;
   if (prewarp_hz) {

@@ -4,17 +4,10 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "support/argument_checks.hpp"
 #include "systems/schur_resolvent.hpp"
 
 namespace qshape::filters {
-namespace {
-
-void require_sample_time(double ts) {
-  if (!std::isfinite(ts) || ts <= 0.0) throw std::invalid_argument("sample_time: must be > 0");
-}
-
-}  // namespace
-
 Eigen::VectorXd linear_grid(double start, double stop, int n) {
   if (n < 1) throw std::invalid_argument("n: number of grid points must be >= 1");
   if (!std::isfinite(start) || !std::isfinite(stop)) {
@@ -34,12 +27,12 @@ Eigen::VectorXd log_grid(double start, double stop, int n) {
 }
 
 Eigen::VectorXd hz_to_rad_per_sample(const Eigen::VectorXd& f_hz, double sample_time) {
-  require_sample_time(sample_time);
+  detail::require_positive_sample_time(sample_time);
   return f_hz * (2.0 * std::numbers::pi * sample_time);
 }
 
 Eigen::VectorXd rad_per_sample_to_hz(const Eigen::VectorXd& w, double sample_time) {
-  require_sample_time(sample_time);
+  detail::require_positive_sample_time(sample_time);
   return w / (2.0 * std::numbers::pi * sample_time);
 }
 

@@ -5,15 +5,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "support/argument_checks.hpp"
+
 namespace qshape::filters {
 namespace {
-
-void require_sample_time(double ts) {
-  if (!std::isfinite(ts) || ts <= 0.0) {
-    throw std::invalid_argument("sample_time: must be finite and > 0 seconds, got " +
-                                std::to_string(ts));
-  }
-}
 
 // Roots in z of N or D written over the common power z^K: the polynomial's own roots plus
 // K - degree roots at the origin.
@@ -34,7 +29,7 @@ void require_same_sample_time(double a, double b, const char* context) {
 
 TransferFunction::TransferFunction(Polynomial numerator, Polynomial denominator, double sample_time)
     : num_(std::move(numerator)), den_(std::move(denominator)), ts_(sample_time) {
-  require_sample_time(ts_);
+  detail::require_positive_sample_time(ts_);
   if (den_[0] == 0.0) {
     throw std::invalid_argument(
         "denominator[0]: leading denominator coefficient (of z^0) is zero; the model would not be "
