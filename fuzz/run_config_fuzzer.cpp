@@ -44,9 +44,13 @@ void check_accepted(const qshape::experiments::CaseStudyConfig& c) {
                          c.ieej.pzt_fit_band_hz,
                          c.ieej.track_pitch_nm})
     require_finite(v, "a number of the config");
-  for (const auto& limit : c.extra_limits) {
-    require_finite(limit.hz, "constraints.extra hz");
-    require_finite(limit.db, "constraints.extra db");
+  for (std::size_t i = 0; i < c.extra_bounds.size(); ++i) {
+    // validate() passed, so each bound is valid for the sample rate, and its text reads back.
+    const std::string field = "constraints.extra[" + std::to_string(i) + "]";
+    qshape::filters::validate_bound(c.extra_bounds[i], c.sample_rate_hz, field);
+    const std::string text = qshape::filters::to_string(c.extra_bounds[i]);
+    if (qshape::filters::to_string(qshape::filters::parse_frequency_bound(text)) != text)
+      violation("constraints.extra does not read back", text);
   }
   for (const auto& peak : c.disturbance.peaks)
     for (const double v : {peak.center_hz, peak.bandwidth_hz, peak.rms})

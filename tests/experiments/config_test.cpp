@@ -3,13 +3,16 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <variant>
 
 #include <catch2/catch.hpp>
 
 #include "config/case_study_config.hpp"
+#include "qshape/filters/qdesign/frequency_bound.hpp"
 #include "test_data.hpp"
 
 namespace qe = qshape::experiments;
+namespace qf = qshape::filters;
 
 TEST_CASE("the built-in config holds the paper's case study", "[config]") {
   const qe::CaseStudyConfig c = qe::default_case_study_config();
@@ -126,6 +129,81 @@ TEST_CASE("config errors name the key and the line", "[config]") {
     CHECK_THAT(error_of("[q1]\ncenter_hz = = 3\n"),
                Catch::StartsWith("bad.toml:2: TOML syntax error"));
   }
+}
+
+TEST_CASE("constraints.extra takes every bound kind as text or as a table", "[config]") {
+  // The expected bounds are the literal numbers of the text; the paper's fs is 26.4 kHz.
+  const qe::CaseStudyConfig c = qe::parse_case_study_config(
+      "[constraints]\nextra = [\"sensitivity:3000:-6\", \"q:500:-20\", \"500:-20\",\n"
+      "  { hz = 500, db = -20.0 }, { kind = \"Sensitivity\", hz = 0.1, db = 6 },\n"
+      "  { kind = \"q\", hz = 13200.0, db = -50.5 }]\n",
+      "kinds.toml");
+  REQUIRE(c.extra_bounds.size() == 6);
+  const auto* s0 = std::get_if<qf::SensitivityPointBound>(&c.extra_bounds[0]);
+  REQUIRE(s0 != nullptr);
+  CHECK(s0->hz == 3000.0);
+  CHECK(s0->limit_db == -6.0);
+  for (int i : {1, 2, 3}) {
+    INFO("entry " << i);
+    const auto* q = std::get_if<qf::QPointBound>(&c.extra_bounds[i]);
+    REQUIRE(q != nullptr);
+    CHECK(q->hz == 500.0);
+    CHECK(q->limit_db == -20.0);
+  }
+  const auto* s4 = std::get_if<qf::SensitivityPointBound>(&c.extra_bounds[4]);
+  REQUIRE(s4 != nullptr);
+  CHECK(s4->hz == 0.1);  // the table's double, exactly, through the text parser
+  CHECK(s4->limit_db == 6.0);
+  const auto* q5 = std::get_if<qf::QPointBound>(&c.extra_bounds[5]);
+  REQUIRE(q5 != nullptr);
+  CHECK(q5->hz == 13200.0);
+  CHECK(q5->limit_db == -50.5);
+  CHECK(qf::to_string(c.extra_bounds[4]) == "sensitivity:0.1:6");
+  CHECK(c.locate("constraints.extra[4].hz") == "kinds.toml:3: key 'constraints.extra[4].hz'");
+  // The built-in list: |Q| tables.
+  const qe::CaseStudyConfig paper = qe::default_case_study_config();
+  REQUIRE(paper.extra_bounds.size() == 3);
+  CHECK(qf::to_string(paper.extra_bounds[2]) == "q:12700:-50");
+}
+
+TEST_CASE("bad constraints.extra entries name the file, line and entry", "[config]") {
+  auto error_of = [](const std::string& text) {
+    try {
+      (void)qe::parse_case_study_config(text, "bad.toml");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error_of("[constraints]\nextra = [\"sensitivity:abc:-6\"]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': hz: 'abc' is not a "
+                               "number") &&
+                 Catch::Contains("KIND one of q, sensitivity"));
+  CHECK_THAT(error_of("[constraints]\nextra = [\n  \"q:1:2\",\n  \"band:1:2\"]\n"),
+             Catch::StartsWith("bad.toml:4: key 'constraints.extra[1]': unknown bound kind "
+                               "'band' (known: q, sensitivity)"));
+  CHECK_THAT(error_of("[constraints]\nextra = [{ kind = \"band\", hz = 1.0, db = 2.0 }]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': unknown bound kind "
+                               "'band'"));
+  CHECK_THAT(error_of("[constraints]\nextra = [\"sensitivity:nan:-6\"]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': hz: 'nan' is not a "
+                               "finite number"));
+  CHECK_THAT(error_of("[constraints]\nextra = [\"q:100:nan\"]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': db: 'nan'"));
+  CHECK_THAT(error_of("[constraints]\nextra = [{ hz = nan, db = -6.0 }]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0].hz'") &&
+                 Catch::Contains("non-finite"));
+  CHECK_THAT(error_of("[constraints]\nextra = [{ kind = 3, hz = 1.0, db = 2.0 }]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0].kind': expected a string"));
+  CHECK_THAT(
+      error_of("[constraints]\nextra = [3]\n"),
+      Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': expected \"[KIND:]HZ:DB\""));
+  // Above Nyquist (13.2 kHz): validate_bound's check, at the entry's line.
+  CHECK_THAT(error_of("[constraints]\nextra = [\n  \"q:1:2\",\n  \"sensitivity:20000:-6\"]\n"),
+             Catch::StartsWith("bad.toml:4: key 'constraints.extra[1].hz': 20000") &&
+                 Catch::Contains("outside [0, fs/2]"));
+  CHECK_THAT(error_of("[constraints]\nextra = [\"-1:-6\"]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0].hz'"));
 }
 
 TEST_CASE("a config file that cannot be read is named", "[config]") {

@@ -6,10 +6,12 @@
 
 #include <atomic>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,7 +20,9 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "case_study/q_design_step.hpp"
 #include "commands/commands.hpp"
+#include "config/case_study_config.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
 #include "qshape/solver/solve.hpp"
 #include "test_data.hpp"
@@ -253,4 +257,61 @@ TEST_CASE("qfilter --constraints CSV with kind,hz,db rows", "[cli][qfilter]") {
   const CliRun bad = run_qfilter(paper({"--nk", "8", "--constraints", csv.string()}));
   CHECK(bad.exit_code == 2);
   std::filesystem::remove(csv);
+}
+
+TEST_CASE("a run config's sensitivity bound: met by the Q, and the design of qfilter --constraint",
+          "[cli][qfilter][config]") {
+  // Q1 of the paper's case study (fs 26.4 kHz, 1000 Hz / 400 Hz, m 2, n_k 16) with an extra
+  // sensitivity bound near the pass band, where the design without it is above the bound.
+  const std::string bound = "sensitivity:1250:-12";
+  const auto config = qshape::experiments::parse_case_study_config(
+      "[constraints]\nextra = [\"" + bound +
+          "\", \"q:11000:-50\", { kind = \"q\", hz = 12000.0, db = -50.0 },\n"
+          "  { hz = 12700.0, db = -50.0 }]\n",
+      "bounds.toml");
+  const qshape::experiments::BandpassQRequest q1{"q1", 1000.0, 400.0, 2, 16, {}};
+  const auto design = qshape::experiments::design_bandpass_q(config, q1);
+  REQUIRE(qshape::filters::has_design(design.status));
+
+  // |1 - z^-m Q| at 1250 Hz from the numerator and denominator of Q (powers of z^-1).
+  auto sensitivity_db = [](const qshape::filters::TransferFunction& q, int m, double hz) {
+    const std::complex<double> zi =
+        std::polar(1.0, -2.0 * std::numbers::pi * hz / 26400.0);  // z^-1
+    auto at = [&](const std::vector<double>& c) {
+      std::complex<double> sum = 0.0, power = 1.0;
+      for (double ck : c) {
+        sum += ck * power;
+        power *= zi;
+      }
+      return sum;
+    };
+    const std::complex<double> qv =
+        at(q.numerator().coefficients()) / at(q.denominator().coefficients());
+    return 20.0 * std::log10(std::abs(1.0 - std::pow(zi, m) * qv));
+  };
+  const double achieved = sensitivity_db(design.q, 2, 1250.0);
+  std::printf(
+      "config sensitivity bound: |1 - z^-2 Q1| at 1250 Hz = %.6f dB (bound -12), gamma "
+      "%.15g\n",
+      achieved, design.gamma);
+  CHECK(achieved <= -12.0 + 1e-5);
+  // Without the bound the same Q is above it: the bound is active.
+  const auto free_config = qshape::experiments::parse_case_study_config(
+      "[constraints]\nextra = [\"q:11000:-50\", \"q:12000:-50\", \"q:12700:-50\"]\n", "free.toml");
+  const auto free_design = qshape::experiments::design_bandpass_q(free_config, q1);
+  REQUIRE(qshape::filters::has_design(free_design.status));
+  CHECK(sensitivity_db(free_design.q, 2, 1250.0) > -12.0 + 0.1);
+  CHECK(design.gamma > free_design.gamma);
+
+  // Second route: qshape qfilter with the same bounds in the same order (DC, Nyquist, extra).
+  const CliRun run =
+      run_qfilter(paper({"--nk", "16", "--constraint", "0:-50", "--constraint", "13200:-50",
+                         "--constraint", bound, "--constraint", "11000:-50", "--constraint",
+                         "q:12000:-50", "--constraint", "12700:-50", "--json"}));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  const double cli_gamma = j["gamma"].get<double>();
+  std::printf("qfilter --constraint %s: gamma %.15g\n", bound.c_str(), cli_gamma);
+  CHECK(std::abs(cli_gamma - design.gamma) <= 1e-12 * std::abs(design.gamma));
 }

@@ -87,3 +87,49 @@ TEST_CASE("a Q-filter solver cache reuses the set-up for one shape and designs a
   }
   CHECK(cache.reused() == 2);
 }
+
+TEST_CASE("qfilter `constraints` as KIND:HZ:DB strings give the points of the hz, db pairs",
+          "[sweep][qfilter]") {
+  // The pair form is the reference for |Q| bounds; strings and mixed lists must design the same
+  // Q bit for bit. A sensitivity string bounds |1 - z^-m Q|, reported by the verification.
+  const auto evaluator = qe::make_qfilter_evaluator();
+  const std::vector<std::string> metrics = evaluator->descriptor().metrics;
+  auto point = [&](const nlohmann::json& constraints) {
+    nlohmann::json p = evaluator->descriptor().default_parameters;
+    p["nk"] = 16;
+    p["grid_points"] = 200;
+    p["constraints"] = constraints;
+    qe::PointOutcome o = evaluator->evaluate(p, metrics);
+    o.metrics.erase("solve_time_s");
+    return o;
+  };
+  const auto pairs = point(nlohmann::json::parse("[[5000, -20], [9000.5, -30]]"));
+  REQUIRE(pairs.status == "ok");
+  for (const char* text : {R"(["q:5000:-20", "9000.5:-30"])", R"([[5000, -20], "q:9000.5:-30"])",
+                           R"(["Q: 5000 : -20", [9000.5, -30]])"}) {
+    INFO(text);
+    const auto strings = point(nlohmann::json::parse(text));
+    CHECK(strings.status == "ok");
+    CHECK(strings.metrics.dump() == pairs.metrics.dump());
+  }
+  const auto s = point(nlohmann::json::parse(R"(["sensitivity:1250:-12"])"));
+  REQUIRE(s.status == "ok");
+  CHECK(s.metrics["verification"] == "passed");
+  CHECK(s.metrics["constraint_margin_db"].get<double>() <= 1e-5);
+  CHECK(s.metrics["gamma"].get<double>() != pairs.metrics["gamma"].get<double>());
+
+  // Bad entries name the parameter and quote the parser.
+  for (const auto& [text, what] : std::initializer_list<std::pair<const char*, const char*>>{
+           {R"(["sensitivity:abc:-6"])", "hz: 'abc' is not a number"},
+           {R"(["band:1:2"])", "unknown bound kind 'band' (known: q, sensitivity)"},
+           {R"(["q:nan:-6"])", "hz: 'nan' is not a finite number"},
+           {R"([[1000]])", "not a [hz, db] pair"},
+           {R"([[-5, -6]])", "hz >= 0"}}) {
+    INFO(text);
+    nlohmann::json p = evaluator->descriptor().default_parameters;
+    p["constraints"] = nlohmann::json::parse(text);
+    CHECK_THROWS_WITH(evaluator->evaluate(p, {"gamma"}),
+                      Catch::StartsWith("parameter 'constraints': expected extra bounds") &&
+                          Catch::Contains(what));
+  }
+}

@@ -234,6 +234,33 @@ TEST_CASE("run-base points that fail are rows with their status", "[sweep][run]"
   CHECK_THAT(read_text(err), Catch::Contains("unstable") && Catch::Contains("q1.center_hz"));
 }
 
+TEST_CASE("run-base `constraints` strings give the rows of the hz, db pairs", "[sweep][run]") {
+  // The paper's extra |Q| bounds as pairs (the reference), as strings of both forms mixed with
+  // a pair, and a sensitivity bound above Nyquist (invalid, named at the sweep file's line).
+  const auto dir = scratch("bound_strings");
+  const SweepSpec spec = load(dir,
+                              "name = \"bounds\"\nbase = \"run\"\n"
+                              "metrics = [\"stable\", \"q1_gamma\", \"q2_gamma\", "
+                              "\"pes_3sigma_ddob\", \"q1_db_other_center\"]\n"
+                              "[parameters]\nconfig = \"short.toml\"\n[axes]\nconstraints = [\n"
+                              "  [[11000.0, -50.0], [12000.0, -50.0], [12700.0, -50.0]],\n"
+                              "  [\"q:11000:-50\", \"12000:-50\", [12700.0, -50.0]],\n"
+                              "  [\"sensitivity:20000:-6\"]]\n");
+  const auto rows = run(spec, dir / "out", 2);
+  REQUIRE(rows.size() == 3);
+  REQUIRE(rows[0].status == "ok");
+  CHECK(rows[1].status == "ok");
+  CHECK(rows[1].metrics.dump() == rows[0].metrics.dump());
+  CHECK(rows[2].status == "invalid");
+  CHECK_THAT(rows[2].message, Catch::Contains("s.toml:7") &&
+                                  Catch::Contains("constraints.extra[0].hz") &&
+                                  Catch::Contains("outside [0, fs/2]"));
+  // The CSV writes the bounds' text, which reads back with the same parser.
+  const std::string csv = read_text(dir / "out" / "points.csv");
+  CHECK_THAT(csv, Catch::Contains(",q:11000:-50 q:12000:-50 q:12700:-50,") &&
+                      Catch::Contains(",sensitivity:20000:-6,"));
+}
+
 TEST_CASE("run-base sweep errors name the key and the line", "[sweep][run]") {
   const auto dir = scratch("errors");
   const auto bad = [&](const std::string& text) {
@@ -262,6 +289,16 @@ TEST_CASE("run-base sweep errors name the key and the line", "[sweep][run]") {
                         Catch::Contains("unknown plant case 'ieej-9'"));
   CHECK_THROWS_WITH(bad("base = \"run\"\n[parameters]\nconstraints = [[1000.0]]\n"),
                     Catch::Contains("s.toml:3") && Catch::Contains("parameters.constraints"));
+  CHECK_THROWS_WITH(bad("base = \"run\"\n[parameters]\nconstraints = [\"sensitivity:abc:-6\"]\n"),
+                    Catch::Contains("s.toml:3") && Catch::Contains("parameters.constraints") &&
+                        Catch::Contains("[\"KIND:HZ:DB\", ...]") &&
+                        Catch::Contains("hz: 'abc' is not a number"));
+  CHECK_THROWS_WITH(bad("base = \"run\"\n[axes]\nconstraints = [[[1.0, 2.0]], [\"band:1:2\"]]\n"),
+                    Catch::Contains("s.toml:3") && Catch::Contains("axes.constraints") &&
+                        Catch::Contains("unknown bound kind 'band'"));
+  CHECK_THROWS_WITH(bad("base = \"run\"\n[parameters]\nconstraints = [[1000.0, nan]]\n"),
+                    Catch::Contains("s.toml:3") && Catch::Contains("parameters.constraints") &&
+                        Catch::Contains("finite"));
   CHECK_THROWS_WITH(bad("base = \"run\"\n[parameters]\nconfig = \"missing.toml\"\n"),
                     Catch::Contains("s.toml:3") && Catch::Contains("parameters.config") &&
                         Catch::Contains("missing.toml"));

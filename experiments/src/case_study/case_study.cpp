@@ -120,10 +120,10 @@ CaseStudyComputation compute_case_study(const CaseStudyConfig& config,
     std::optional<filters::QFilterDesign>& q2 = out.q2;
     // With both DDOBs each Q is also bounded at the other centre (constraints.other_center_db).
     const bool both = config.q1.enabled && config.q2.enabled;
-    std::vector<MagnitudeLimit> at_q2, at_q1;
+    std::vector<filters::FrequencyBound> at_q2, at_q1;
     if (both) {
-      at_q2.push_back({config.q2.center_hz, config.other_center_db});
-      at_q1.push_back({config.q1.center_hz, config.other_center_db});
+      at_q2.push_back(filters::QPointBound{config.q2.center_hz, config.other_center_db});
+      at_q1.push_back(filters::QPointBound{config.q1.center_hz, config.other_center_db});
     }
     if (config.q1.enabled)
       q1 = design_bandpass_q(config, {"q1", config.q1.center_hz, config.q1.bandwidth_hz, config.m1,

@@ -106,10 +106,10 @@ IeejDesign design_ieej_ddob(const CaseStudyConfig& config, const IeejModels& mod
                             const IeejBand& band1, const IeejBand& band2) {
   std::optional<filters::QFilterDesign> q1, q2;
   const bool both = band1.enabled && band2.enabled;
-  std::vector<MagnitudeLimit> at_q2, at_q1;
+  std::vector<filters::FrequencyBound> at_q2, at_q1;
   if (both) {
-    at_q2.push_back({band2.center_hz, config.other_center_db});
-    at_q1.push_back({band1.center_hz, config.other_center_db});
+    at_q2.push_back(filters::QPointBound{band2.center_hz, config.other_center_db});
+    at_q1.push_back(filters::QPointBound{band1.center_hz, config.other_center_db});
   }
   if (band1.enabled)
     q1 = design_bandpass_q(

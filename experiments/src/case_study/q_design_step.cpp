@@ -14,10 +14,8 @@ filters::QFilterSpec bandpass_q_spec(const CaseStudyConfig& config,
       request.fir_order);
   spec.bounds = {filters::QPointBound{0.0, config.dc_db},
                  filters::QPointBound{0.5 * config.sample_rate_hz, config.nyquist_db}};
-  for (const MagnitudeLimit& lim : config.extra_limits)
-    spec.bounds.push_back(filters::QPointBound{lim.hz, lim.db});
-  for (const MagnitudeLimit& lim : request.extra)
-    spec.bounds.push_back(filters::QPointBound{lim.hz, lim.db});
+  spec.bounds.insert(spec.bounds.end(), config.extra_bounds.begin(), config.extra_bounds.end());
+  spec.bounds.insert(spec.bounds.end(), request.extra.begin(), request.extra.end());
   spec.objective = filters::QFilterObjective::k_hinf;  // the paper's objective, min ||K||_inf
   return spec;
 }

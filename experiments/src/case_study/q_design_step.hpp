@@ -11,13 +11,15 @@ struct BandpassQRequest {
   std::string key;  // config table of the channel, "q1" or "q2" (for messages)
   double center_hz = 0.0;
   double bandwidth_hz = 0.0;
-  int delay = 0;                        // m_i
-  int fir_order = 0;                    // n_k
-  std::vector<MagnitudeLimit> extra{};  // bounds for this Q only (e.g. at the other centre)
+  int delay = 0;      // m_i
+  int fir_order = 0;  // n_k
+  // Bounds for this Q only (the |Q| bound at the other centre), after constraints.extra.
+  std::vector<filters::FrequencyBound> extra{};
 };
 
 // The QFilterSpec of the paper: F_nf the notch of (13) at center_hz with alpha = 1 - pi bw / fs,
-// |Q| bounds from [constraints] (DC, Nyquist and the extra ones).
+// the |Q| bounds at DC and Nyquist from [constraints], then constraints.extra (any kind), then
+// request.extra.
 filters::QFilterSpec bandpass_q_spec(const CaseStudyConfig& config,
                                      const BandpassQRequest& request);
 

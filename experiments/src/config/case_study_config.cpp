@@ -1,5 +1,6 @@
 #include "config/case_study_config.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -228,30 +229,69 @@ class ConfigReader {
     number(t, "constraints", "other_center_db", any, "a number (dB)", config_.other_center_db);
     number(t, "constraints", "dc_db", any, "a number (dB)", config_.dc_db);
     number(t, "constraints", "nyquist_db", any, "a number (dB)", config_.nyquist_db);
-    magnitude_limits(t, "constraints", "extra", config_.extra_limits);
+    extra_bounds(t);
   }
 
-  // An array of { hz = ..., db = ... } (both fields required in every entry).
-  void magnitude_limits(const toml::table& t, const std::string& prefix, std::string_view key,
-                        std::vector<MagnitudeLimit>& out) {
-    const toml::array* a = array(t, prefix, key, "an array of { hz = ..., db = ... }");
+  // constraints.extra: each entry the text of parse_frequency_bound ("sensitivity:3000:-6",
+  // "q:500:-20", "500:-20") or a table { [kind = "q",] hz = ..., db = ... }, which is given to
+  // the same parser as "KIND:HZ:DB" so that both forms know the same kinds.
+  void extra_bounds(const toml::table& t) {
+    const std::string expected =
+        "\"[KIND:]HZ:DB\" or { kind = ..., hz = ..., db = ... } (KIND one of " +
+        filters::frequency_bound_kinds() + "; default q)";
+    const toml::array* a = array(t, "constraints", "extra", "an array of " + expected);
     if (a == nullptr) return;
-    std::vector<MagnitudeLimit> limits;
+    forget_extra_bound_locations(config_);  // of the list this one replaces
+    std::vector<filters::FrequencyBound> bounds;
     for (std::size_t i = 0; i < a->size(); ++i) {
       const toml::node& e = *a->get(i);
-      const std::string item = join(prefix, key) + "[" + std::to_string(i) + "]";
-      if (!e.is_table()) fail(line_of(e), item, "expected a table { hz = ..., db = ... }");
-      const toml::table& et = *e.as_table();
-      check_keys(et, item, {"hz", "db"});
-      MagnitudeLimit lim;
-      const bool saved = require_all_;
-      require_all_ = true;  // both fields are needed in every entry
-      number(et, item, "hz", non_negative, "a frequency >= 0 (Hz)", lim.hz);
-      number(et, item, "db", any, "a number (dB)", lim.db);
-      require_all_ = saved;
-      limits.push_back(lim);
+      const std::string item = "constraints.extra[" + std::to_string(i) + "]";
+      record(item, e);
+      std::string text;
+      if (e.is_string()) {
+        text = e.as_string()->get();
+      } else if (e.is_table()) {
+        text = bound_text(*e.as_table(), item);
+      } else {
+        fail(line_of(e), item, "expected " + expected);
+      }
+      try {
+        bounds.push_back(filters::parse_frequency_bound(text));
+      } catch (const std::invalid_argument& error) {
+        fail(line_of(e), item, error.what() + (" (expected " + expected + ")"));
+      }
     }
-    out = std::move(limits);
+    config_.extra_bounds = std::move(bounds);
+  }
+
+  // A { [kind,] hz, db } table as "KIND:HZ:DB", numbers in their shortest exact text.
+  std::string bound_text(const toml::table& et, const std::string& item) {
+    check_keys(et, item, {"kind", "hz", "db"});
+    std::string kind = "q";
+    if (const toml::node* k = et.get("kind")) {
+      if (!k->is_string())
+        fail(line_of(*k), item + ".kind",
+             "expected a string, one of " + filters::frequency_bound_kinds());
+      kind = k->as_string()->get();
+      if (kind.find(':') != std::string::npos)
+        fail(line_of(*k), item + ".kind",
+             "expected one of " + filters::frequency_bound_kinds() + ", got '" + kind + "'");
+    }
+    double hz = 0.0;
+    double db = 0.0;
+    const bool saved = require_all_;
+    require_all_ = true;  // hz and db are needed in every entry
+    number(et, item, "hz", non_negative, "a frequency >= 0 (Hz)", hz);
+    number(et, item, "db", any, "a number (dB)", db);
+    require_all_ = saved;
+    return kind + ":" + exact_text(hz) + ":" + exact_text(db);
+  }
+
+  // The shortest text that reads back to the same double.
+  static std::string exact_text(double v) {
+    char buffer[32];
+    const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, r.ptr);
   }
 
   void read_weights(const toml::table& t) {
@@ -412,9 +452,17 @@ CaseStudyConfig parse_onto(CaseStudyConfig config, std::string_view text, std::s
 
 }  // namespace
 
+void forget_extra_bound_locations(CaseStudyConfig& config) {
+  std::erase_if(config.locations,
+                [](const auto& kv) { return kv.first.rfind("constraints.extra[", 0) == 0; });
+}
+
 std::string CaseStudyConfig::locate(std::string_view key) const {
   auto it = locations.find(std::string(key));
-  // An element of a list ("figure6.vcm_centers_hz[2]") is on the line of its list.
+  // A field of an element ("constraints.extra[1].hz") is on the line of its element, when that
+  // was recorded, else on the line of the list ("figure6.vcm_centers_hz[2]").
+  if (const auto close = key.find(']'); it == locations.end() && close != key.npos)
+    it = locations.find(std::string(key.substr(0, close + 1)));
   if (const auto bracket = key.find('['); it == locations.end() && bracket != key.npos)
     it = locations.find(std::string(key.substr(0, bracket)));
   if (it == locations.end()) return "key '" + std::string(key) + "'";
@@ -442,9 +490,19 @@ void CaseStudyConfig::validate() const {
   check_channel(q1, "q1", m1, "plant.m1");
   check_channel(q2, "q2", m2, "plant.m2");
   validate_model_keys();
-  for (std::size_t i = 0; i < extra_limits.size(); ++i)
-    if (extra_limits[i].hz > nyquist)
-      fail("constraints.extra[" + std::to_string(i) + "].hz", below);
+  for (std::size_t i = 0; i < extra_bounds.size(); ++i) {
+    const std::string item = "constraints.extra[" + std::to_string(i) + "]";
+    try {
+      filters::validate_bound(extra_bounds[i], sample_rate_hz, item);
+    } catch (const std::invalid_argument& e) {
+      // validate_bound says "ITEM.FIELD: why": that key, on the line of the list.
+      const std::string_view what = e.what();
+      const std::size_t colon = what.find(": ");
+      if (what.rfind(item, 0) == 0 && colon != std::string_view::npos)
+        fail(what.substr(0, colon), std::string(what.substr(colon + 2)));
+      fail(item, std::string(what));
+    }
+  }
   for (std::size_t i = 0; i < disturbance.peaks.size(); ++i) {
     const std::string item = "disturbance.peak[" + std::to_string(i) + "]";
     if (disturbance.peaks[i].center_hz >= nyquist) fail(item + ".center_hz", below);

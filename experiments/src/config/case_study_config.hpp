@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "qshape/filters/qdesign/frequency_bound.hpp"
 #include "qshape/filters/signal/disturbance.hpp"
 
 namespace qshape::experiments {
@@ -27,11 +28,6 @@ struct QChannelConfig {
   bool auto_center = false;   // center_hz = "auto": chosen at the baseline PES peak (ieej only)
   double bandwidth_hz = 0.0;  // passband; notch alpha = 1 - pi bw / fs
   int n_k = 0;                // order of the FIR factor K (n_k + 1 taps)
-};
-
-struct MagnitudeLimit {
-  double hz = 0.0;
-  double db = 0.0;
 };
 
 enum class FigureFormat { png, svg };
@@ -76,7 +72,8 @@ struct CaseStudyConfig {
   double dc_db = 0.0;
   double nyquist_db = 0.0;
   double other_center_db = 0.0;  // |Q_i| bound at the other channel's centre
-  std::vector<MagnitudeLimit> extra_limits;
+  // constraints.extra: bounds of every kind, "KIND:HZ:DB" text or { [kind,] hz, db } tables.
+  std::vector<filters::FrequencyBound> extra_bounds;
   // [weights]
   double weight_scale = 0.0;
   double weight_floor = 0.0;
@@ -121,6 +118,10 @@ CaseStudyConfig default_case_study_config();
 CaseStudyConfig parse_case_study_config(std::string_view text, std::string_view source_name);
 // Read and parse a file (std::invalid_argument naming the path when it cannot be read).
 CaseStudyConfig load_case_study_config(const std::filesystem::path& path);
+
+// Drops the locations of the entries of constraints.extra ("constraints.extra[1]" and its fields),
+// for a caller that replaces the list (a sweep's `constraints`).
+void forget_extra_bound_locations(CaseStudyConfig& config);
 
 // The built-in paper.toml text.
 std::string_view builtin_paper_toml();

@@ -23,7 +23,7 @@ nlohmann::json qfilter_default_parameters() {
           {"nk", 32},
           {"dc_db", -50.0},
           {"nyquist_db", -50.0},
-          {"constraints", nlohmann::json::array()},  // extra [[hz, db], ...]
+          {"constraints", nlohmann::json::array()},  // extra [[hz, db], "KIND:HZ:DB", ...]
           {"objective", "k"},                        // "k" or "sensitivity"
           {"method", "optimal"},                     // "optimal" or "chen-tomizuka"
           {"grid_points", 2000}};

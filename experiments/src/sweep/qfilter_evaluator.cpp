@@ -10,6 +10,7 @@
 #include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/qdesign/qfilter_solver_cache.hpp"
 #include "qshape/filters/systems/frequency_response.hpp"
+#include "sweep/bound_parameter.hpp"
 
 namespace qshape::experiments {
 namespace {
@@ -41,11 +42,8 @@ int whole(const nlohmann::json& p, const char* key) {
 std::vector<FrequencyBound> constraints_of(const nlohmann::json& p, double fs) {
   std::vector<FrequencyBound> out{QPointBound{0.0, number(p, "dc_db")},
                                   QPointBound{fs / 2, number(p, "nyquist_db")}};
-  for (const auto& c : p.at("constraints")) {
-    if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number())
-      throw std::invalid_argument("parameter 'constraints': expected [[hz, db], ...]");
-    out.push_back(QPointBound{c[0].get<double>(), c[1].get<double>()});
-  }
+  const auto extra = frequency_bounds_of("constraints", p.at("constraints"));
+  out.insert(out.end(), extra.begin(), extra.end());
   return out;
 }
 

@@ -9,10 +9,12 @@
 
 #include <fmt/format.h>
 
+#include "sweep/bound_parameter.hpp"
+
 namespace qshape::experiments {
 namespace {
 
-enum class ValueKind { number, integer, boolean, text, limits };
+enum class ValueKind { number, integer, boolean, text, bounds };
 
 struct RunParameter {
   const char* name;
@@ -86,20 +88,6 @@ void check_plant_case(const CaseStudyConfig& c, std::string_view name) {
                              c.locate("ieej.cases")));
 }
 
-std::vector<MagnitudeLimit> limits_of(const nlohmann::json& v) {
-  const char* expected = "expected extra |Q| bounds [[hz, db], ...] with hz >= 0";
-  if (!v.is_array()) bad("constraints", expected);
-  std::vector<MagnitudeLimit> out;
-  for (const auto& c : v) {
-    if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number() ||
-        !std::isfinite(c[0].get<double>()) || !std::isfinite(c[1].get<double>()) ||
-        c[0].get<double>() < 0.0)
-      bad("constraints", expected);
-    out.push_back({c[0].get<double>(), c[1].get<double>()});
-  }
-  return out;
-}
-
 int as_int(const nlohmann::json& v) {
   return static_cast<int>(whole_number("", v));
 }
@@ -138,8 +126,11 @@ const std::vector<RunParameter>& run_parameter_table() {
        [](C& c, const J& v) { c.nyquist_db = v.get<double>(); }},
       {"other_center_db", "constraints.other_center_db", ValueKind::number, -inf, inf, false,
        [](C& c, const J& v) { c.other_center_db = v.get<double>(); }},
-      {"constraints", "constraints.extra", ValueKind::limits, -inf, inf, false,
-       [](C& c, const J& v) { c.extra_limits = limits_of(v); }},
+      {"constraints", "constraints.extra", ValueKind::bounds, -inf, inf, false,
+       [](C& c, const J& v) {
+         c.extra_bounds = frequency_bounds_of("constraints", v);
+         forget_extra_bound_locations(c);  // its entries are in the sweep file now
+       }},
       {"seed", "disturbance.seed", ValueKind::integer, 0, 9.2e18, false,
        [](C& c, const J& v) {
          c.disturbance.seed = static_cast<std::uint64_t>(whole_number("seed", v));
@@ -173,8 +164,8 @@ void check_value(const RunParameter& p, const nlohmann::json& value) {
       if (!value.is_string()) bad(p.name, "expected a string");
       plant_model_of_case(value.get<std::string>());  // names an unknown plant case
       return;
-    case ValueKind::limits:
-      limits_of(value);
+    case ValueKind::bounds:
+      frequency_bounds_of(p.name, value);
       return;
     case ValueKind::number:
     case ValueKind::integer: {

@@ -11,7 +11,8 @@
 //   q1_enabled, q1_center_hz, q1_bandwidth_hz, q1_n_k   the VCM DDOB's Q1 ([q1])
 //   q2_enabled, q2_center_hz, q2_bandwidth_hz, q2_n_k   the MA DDOB's Q2 ([q2])
 //   dc_db, nyquist_db, other_center_db                  |Q| bounds ([constraints])
-//   constraints       extra bounds [[hz, db], ...], replacing constraints.extra
+//   constraints       extra bounds replacing constraints.extra: [[hz, db], ...] (|Q|) and/or
+//                     ["KIND:HZ:DB", ...] ("sensitivity:3000:-6"; sweep/bound_parameter.hpp)
 //   seed              disturbance seed (disturbance.seed)
 //   samples           analysed PES record length (simulation.samples)
 //   frequency_points  grid of S, mu and the peaks (output.frequency_points)

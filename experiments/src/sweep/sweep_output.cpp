@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "plot/atomic_file.hpp"
+#include "sweep/bound_parameter.hpp"
 
 namespace qshape::experiments {
 namespace {
@@ -23,6 +24,19 @@ std::string csv_cell(const nlohmann::json& value) {
   std::string quoted = "\"";
   for (char ch : text) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
   return quoted + "\"";
+}
+
+// An axis cell; the bounds of `constraints` (both bases) in their text form, "q:3000:-20
+// sensitivity:500:-6", which reads back entry by entry with parse_frequency_bound.
+std::string axis_cell(const std::string& axis, const nlohmann::json& value) {
+  if (axis == "constraints" && value.is_array()) {
+    try {
+      return csv_cell(frequency_bounds_text(frequency_bounds_of(axis, value)));
+    } catch (const std::invalid_argument&) {
+      // A value the point rejected: as written.
+    }
+  }
+  return csv_cell(value);
 }
 
 void for_each_json_line(const std::filesystem::path& path,
@@ -138,7 +152,7 @@ void write_result_files(const std::filesystem::path& directory, const SweepManif
   for (const auto& row : rows) {
     csv += std::to_string(row.index) + "," + row.hash + "," + csv_cell(row.status);
     for (const auto& axis : manifest.axes)
-      csv += "," + csv_cell(row.axes.contains(axis) ? row.axes[axis] : nlohmann::json());
+      csv += "," + axis_cell(axis, row.axes.contains(axis) ? row.axes[axis] : nlohmann::json());
     for (const auto& metric : manifest.metrics)
       csv += "," + csv_cell(row.metrics.contains(metric) ? row.metrics[metric] : nlohmann::json());
     csv += "," + csv_cell(row.message) + "\n";
