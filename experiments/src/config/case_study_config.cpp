@@ -495,7 +495,7 @@ void CaseStudyConfig::validate() const {
     try {
       filters::validate_bound(extra_bounds[i], sample_rate_hz, item);
     } catch (const std::invalid_argument& e) {
-      // validate_bound says "ITEM.FIELD: why": that key, on the line of the list.
+      // validate_bound says "ITEM.FIELD: why": that key, at the line of its entry.
       const std::string_view what = e.what();
       const std::size_t colon = what.find(": ");
       if (what.rfind(item, 0) == 0 && colon != std::string_view::npos)
