@@ -240,16 +240,17 @@ TEST_CASE("run-base points that fail are rows with their status", "[sweep][run]"
 TEST_CASE("run-base `constraints` strings give the rows of the hz, db pairs", "[sweep][run]") {
   // The paper's extra |Q| bounds as pairs (the reference), as strings of both forms mixed with
   // a pair, and a sensitivity bound above Nyquist (invalid, named at the sweep file's line).
-  const auto dir = scratch("bound_strings");
-  const SweepSpec spec = load(dir,
-                              "name = \"bounds\"\nbase = \"run\"\n"
-                              "metrics = [\"stable\", \"q1_gamma\", \"q2_gamma\", "
-                              "\"pes_3sigma_ddob\", \"q1_db_other_center\"]\n"
-                              "[parameters]\nconfig = \"short.toml\"\n[axes]\nconstraints = [\n"
-                              "  [[11000.0, -50.0], [12000.0, -50.0], [12700.0, -50.0]],\n"
-                              "  [\"q:11000:-50\", \"12000:-50\", [12700.0, -50.0]],\n"
-                              "  [\"sensitivity:20000:-6\"]]\n");
-  const auto rows = run(spec, dir / "out", 2);
+  const auto dir = base_scratch("bound_strings");
+  const SweepSpec spec =
+      load_base_sweep(dir,
+                      "name = \"bounds\"\nbase = \"run\"\n"
+                      "metrics = [\"stable\", \"q1_gamma\", \"q2_gamma\", "
+                      "\"pes_3sigma_ddob\", \"q1_db_other_center\"]\n"
+                      "[parameters]\nconfig = \"short.toml\"\n[axes]\nconstraints = [\n"
+                      "  [[11000.0, -50.0], [12000.0, -50.0], [12700.0, -50.0]],\n"
+                      "  [\"q:11000:-50\", \"12000:-50\", [12700.0, -50.0]],\n"
+                      "  [\"sensitivity:20000:-6\"]]\n");
+  const auto rows = run_base_sweep(spec, dir / "out", 2);
   REQUIRE(rows.size() == 3);
   REQUIRE(rows[0].status == "ok");
   CHECK(rows[1].status == "ok");
