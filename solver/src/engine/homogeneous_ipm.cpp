@@ -12,21 +12,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 #include <limits>
 #include <optional>
 #include <string>
 
 #include <fmt/format.h>
 
-#include "cones/cone_set.hpp"
-#include "engine/convergence.hpp"
-#include "engine/equilibration.hpp"
-#include "engine/feasibility_polish.hpp"
-#include "engine/kkt_solver.hpp"
+#include "engine/homogeneous_ipm_state.hpp"
 #include "engine/phase_timer.hpp"
-#include "qshape/solver/dimacs.hpp"
-#include "qshape/solver/kkt_backend.hpp"
 
 namespace qshape::solver::detail {
 namespace {
@@ -44,97 +37,7 @@ constexpr int kStallIterations = 10;
 constexpr double kFallbackResidual = 1e-7;
 constexpr Index kFallbackMaxOrder = 1000;
 
-// A search direction, with the scaled parts W^{-T} ds and W dz the Mehrotra term needs.
-struct Direction {
-  Vector dx, dy, dz, ds;
-  double dtau = 0.0, dkappa = 0.0;
-  Vector ds_scaled, dz_scaled;
-};
-
-// What solve_direction computes: everything, or all but dx and ds (the predictor: its dx enters
-// only through c'dx in dtau, and its step and second-order term use W dz and -lambda - W dz).
-enum class DirectionParts { all, without_x };
-
-// Residuals of the embedding at the current iterate (equilibrated data).
-struct Residuals {
-  Vector rx, ry, rz;
-  double rtau = 0.0;
-};
-
-class HomogeneousIpm {
- public:
-  HomogeneousIpm(PreparedProblem& prepared, const Options& options,
-                 std::chrono::steady_clock::time_point start)
-      : problem_(prepared.problem()),
-        options_(options),
-        start_(start),
-        equilibration_(prepared.equilibration),
-        scaled_(prepared.scaled),
-        cones_(scaled_.cones),
-        scaling_(scaled_.cones),
-        lambda_(scaled_.num_cone_rows()),
-        backend_(prepared.backend.get()) {
-    kkt_.emplace(scaled_, *backend_, options_);
-  }
-
-  SolveResult run();
-
- private:
-  bool initial_point();
-  void compute_residuals();
-  double complementarity() const;  // mu
-  Metrics evaluate_unscaled() const;
-  bool update_scaling();
-  bool factor();
-  void solve_constant_column();
-  Vector complementarity_term(const Vector& ds_rhs) const;
-  void solve_direction(double eta, const Vector& w_lambda_div, double dkappa_rhs,
-                       DirectionParts parts, Direction& d);
-  void scale_direction(Direction& d) const;
-  double max_step(const Direction& d) const;
-  double max_step_scaled(const Direction& d) const;
-  double limit_by_tau_kappa(const Direction& d, double alpha) const;
-  void take_step(const Direction& d, double alpha);
-  bool predictor_corrector(double mu, Direction& combined, double& sigma);
-  bool switch_to_dense_backend(int iteration);
-  std::optional<SolverStatus> stop_request(int iteration, std::string& message) const;
-  void record(int iteration, const Metrics& m, double mu);
-  void log_header() const;
-  void log_iteration(const IterationRecord& r) const;
-  PolishContext polish_context() const;
-  bool confirm_optimal(const Metrics& metrics);
-  SolverStatus polish(SolverStatus status, Metrics& metrics, std::string& message);
-  SolveResult finish(SolverStatus status, const std::string& message, int iterations,
-                     Metrics metrics);
-  std::ostream& log() const { return options_.log_stream ? *options_.log_stream : std::cerr; }
-
-  const ConicProblem& problem_;
-  const Options& options_;
-  std::chrono::steady_clock::time_point start_;
-  const Equilibration& equilibration_;
-  const ConicProblem& scaled_;
-  ConeSet cones_;
-  ConeScaling scaling_;
-  Vector lambda_;        // W z = W^{-T} s
-  KktBackend* backend_;  // the prepared backend, or fallback_ after a switch to dense
-  std::unique_ptr<KktBackend> fallback_;
-  std::optional<KktSolver> kkt_;
-  Iterate it_;
-  Residuals res_;
-  KktVector constant_;          // K0^{-1} (-c, b, h) for the current factorisation; x may be empty
-  double constant_c_dx_ = 0.0;  // c' constant_.x
-  std::vector<IterationRecord> history_;
-  int last_refinement_steps_ = 0;
-  // The iterate with the smallest max(primal residual, dual residual, relative gap), returned
-  // instead of the last one when the solve ends without meeting the full tolerances.
-  Iterate best_;
-  Metrics best_metrics_;
-  double best_merit_ = kInfinity;
-  // The feasibility polish of it_, when it was computed for the stopping test.
-  std::optional<PolishedPoint> polished_;
-  std::string backend_switch_;  // why the KKT solves moved to the dense backend, if they did
-  SolveTimings timings_;
-};
+}  // namespace
 
 // CVXOPT's starting point: with H = I,
 //   x, s:  minimise ||G x - h|| s.t. A x = b   <=>  K0 (x, y, z) = (0, b, h),  s = -z,
@@ -515,153 +418,6 @@ SolveResult HomogeneousIpm::run() {
                     iteration + 1, metrics);
   }
 }
-
-void HomogeneousIpm::log_header() const {
-  log() << fmt::format(
-      "qshape conic IPM: n = {}, p = {}, m = {} ({} cones, degree {}), backend {}\n",
-      problem_.num_variables(), problem_.num_equalities(), problem_.num_cone_rows(),
-      problem_.cones.size(), cones_.degree(), backend_->name());
-  log() << fmt::format(
-      "{:>4} {:>14} {:>14} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>6} {:>8} {:>3} {:>8}\n", "iter",
-      "pobj", "dobj", "gap", "pres", "dres", "k/t", "mu", "step", "sigma", "reg", "ref", "kkt_res");
-}
-
-void HomogeneousIpm::log_iteration(const IterationRecord& r) const {
-  log() << fmt::format(
-      "{:>4} {:>14.7e} {:>14.7e} {:>9.2e} {:>9.2e} {:>9.2e} {:>9.2e} {:>9.2e} {:>9.2e} {:>6.3f} "
-      "{:>8.1e} {:>3} {:>8.1e}\n",
-      r.iteration, r.primal_objective, r.dual_objective, r.gap, r.primal_residual, r.dual_residual,
-      r.kappa_over_tau, r.mu, r.step, r.sigma, r.regularization, r.refinement_steps,
-      r.kkt_residual);
-}
-
-PolishContext HomogeneousIpm::polish_context() const {
-  return PolishContext{problem_, equilibration_, scaled_, cones_, options_};
-}
-
-// The point that meets the full tolerances is accepted when the cone violation of its x is
-// within the feasibility tolerance too, or when the polish turns it into one that is (kept for
-// finish()). Otherwise the iterations go on: "optimal" needs h - G x in K, not only small
-// residuals.
-bool HomogeneousIpm::confirm_optimal(const Metrics& metrics) {
-  const PhaseTimer timer(timings_.finish_s);
-  if (check_x_in_cone(polish_context(), it_).violation <= options_.tolerances.feasibility)
-    return true;
-  polished_ = polish_feasibility(scaled_, cones_, *kkt_, scaling_, lambda_, it_);
-  return choose_polished_point(polish_context(), it_, metrics, *polished_).level ==
-         SolvedLevel::full;
-}
-
-// Final feasibility polish (feasibility_polish.hpp) of a point that is not a certificate; maps
-// the level of the chosen point to the status.
-SolverStatus HomogeneousIpm::polish(SolverStatus status, Metrics& metrics, std::string& message) {
-  if (!polished_) polished_ = polish_feasibility(scaled_, cones_, *kkt_, scaling_, lambda_, it_);
-  PolishChoice choice = choose_polished_point(polish_context(), it_, metrics, *polished_);
-  it_ = std::move(choice.point);
-  metrics = choice.metrics;
-  if (!choice.what.empty()) message += "; feasibility polish: " + choice.what;
-  if (polished_->primal == PolishOutcome::left_cone && choice.x_margin < 0.0)
-    message += "; x could not be projected strictly into K";
-  if (choice.level == SolvedLevel::full && status != SolverStatus::optimal) {
-    message += ", tolerances met";
-    return SolverStatus::optimal;
-  }
-  if (choice.level != SolvedLevel::full && status == SolverStatus::optimal) {
-    message += "; x is outside K beyond the feasibility tolerance";
-    return choice.level == SolvedLevel::reduced ? SolverStatus::almost_optimal
-                                                : SolverStatus::numerical_error;
-  }
-  return status;
-}
-
-// Builds the result: the best iterate replaces a last one that is worse, the feasibility polish
-// runs on points that are not certificates, reduced tolerances turn limit/stagnation/failure
-// into almost_*, then the point or the normalised certificate is returned in the original
-// coordinates.
-SolveResult HomogeneousIpm::finish(SolverStatus status, const std::string& message, int iterations,
-                                   Metrics metrics) {
-  const auto finish_start = std::chrono::steady_clock::now();
-  SolveResult result;
-  result.message = message;
-  if (!backend_switch_.empty()) result.message += "; " + backend_switch_;
-  const bool unfinished =
-      status == SolverStatus::max_iterations || status == SolverStatus::numerical_error;
-  if (unfinished) {
-    const double merit =
-        std::max({metrics.primal_residual, metrics.dual_residual, metrics.gap_rel});
-    if (best_merit_ < merit) {
-      it_ = best_;
-      metrics = best_metrics_;
-      polished_.reset();
-      result.message += "; returning the best iterate";
-    }
-  }
-  if (!history_.empty() && (unfinished || status == SolverStatus::optimal))
-    status = polish(status, metrics, result.message);
-  if (!history_.empty() &&
-      (status == SolverStatus::max_iterations || status == SolverStatus::numerical_error))
-    if (const auto reduced = classify_reduced(metrics, options_.reduced_tolerances)) {
-      result.message += "; reduced tolerances met";
-      status = *reduced;
-    }
-  result.status = status;
-  result.iterations = iterations;
-  result.backend = std::string(backend_->name());
-  result.history = std::move(history_);
-  const UnscaledPoint u = unscale(equilibration_, it_);
-  const Index n = problem_.num_variables(), p = problem_.num_equalities();
-  const Index m = problem_.num_cone_rows();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const bool primal_certificate =
-      status == SolverStatus::primal_infeasible || status == SolverStatus::almost_primal_infeasible;
-  const bool dual_certificate =
-      status == SolverStatus::dual_infeasible || status == SolverStatus::almost_dual_infeasible;
-  if (primal_certificate) {
-    // (y, z) / -(b'y + h'z): A'y + G'z ~ 0, z in K, b'y + h'z = -1.
-    const double scale = metrics.certificate_primal_scale;
-    result.x = Vector::Zero(n);
-    result.s = Vector::Zero(m);
-    result.y = u.y / scale;
-    result.z = u.z / scale;
-    result.objective_primal = kInfinity;
-    result.objective_dual = kInfinity;
-    result.dimacs_errors.fill(nan);
-  } else if (dual_certificate) {
-    // x / -c'x: A x ~ 0, s = -G x in K (the iterate's slack), c'x = -1.
-    const double scale = metrics.certificate_dual_scale;
-    result.x = u.x / scale;
-    result.s = u.s / scale;
-    result.y = Vector::Zero(p);
-    result.z = Vector::Zero(m);
-    result.objective_primal = -kInfinity;
-    result.objective_dual = -kInfinity;
-    result.dimacs_errors.fill(nan);
-  } else {
-    result.x = u.x / it_.tau;
-    result.y = u.y / it_.tau;
-    result.z = u.z / it_.tau;
-    result.s = u.s / it_.tau;
-    // The iterate's s differs from the slack of x by the residual: say when x itself is outside K.
-    const double margin = cones_.margin_if_outside(problem_.h - problem_.G * result.x);
-    if (margin < 0.0)
-      result.message +=
-          fmt::format("; x violates h - G x in K (smallest eigenvalue {:.2e})", margin);
-    result.objective_primal = problem_.c.dot(result.x) + problem_.objective_offset;
-    result.objective_dual =
-        -problem_.b.dot(result.y) - problem_.h.dot(result.z) + problem_.objective_offset;
-    result.dimacs_errors = dimacs_errors(problem_, result.x, result.y, result.z, result.s);
-  }
-  timings_.finish_s += seconds_since(finish_start);
-  result.solve_time_s = seconds_since(start_);
-  result.timings = timings_;
-  SolveTimings& t = result.timings;
-  t.other_s = std::max(0.0, result.solve_time_s - t.setup_s - t.residuals_s - t.factor_s -
-                                t.kkt_solve_s - t.step_length_s - t.scaling_s - t.finish_s);
-  if (options_.verbosity > 0) log() << result.full_report() << '\n';
-  return result;
-}
-
-}  // namespace
 
 SolveResult run_homogeneous_ipm(PreparedProblem& prepared, const Options& options,
                                 std::chrono::steady_clock::time_point start) {
