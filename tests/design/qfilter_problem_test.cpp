@@ -133,7 +133,8 @@ TEST_CASE("cone data of the BRL LMI and of (19) at an arbitrary point", "[qfilte
         const auto& lmi = built.problem.cones[static_cast<std::size_t>(built.layout.lmi_cone)];
         REQUIRE(lmi.kind == solver::ConeKind::psd);
         REQUIRE(lmi.dim == n + 2);
-        const Eigen::VectorXd s_lmi = s.segment(offsets[0], lmi.size());
+        const Eigen::VectorXd s_lmi =
+            s.segment(offsets[static_cast<std::size_t>(built.layout.lmi_cone)], lmi.size());
         REQUIRE((s_lmi - solver::svec(-m)).cwiseAbs().maxCoeff() < 1e-12 * (1.0 + m.norm()));
         if (form == LmiForm::p_form_with_positivity) {
           const auto k = static_cast<std::size_t>(built.layout.positivity_cone);
@@ -202,12 +203,20 @@ TEST_CASE("the SDPA form writes each SOC(3) as [t+u1, u2; u2, t-u1]", "[qfilter]
   const Eigen::VectorXd s1 = soc.problem.h - soc.problem.G * x;
   const Eigen::VectorXd s2 = sdpa.problem.h - sdpa.problem.G * x;
   const auto o1 = solver::cone_offsets(soc.problem.cones);
+  const auto o2 = solver::cone_offsets(sdpa.problem.cones);
   for (std::size_t i = 0; i < spec.bounds.size(); ++i) {
     const auto k = static_cast<std::size_t>(soc.layout.first_magnitude_cone) + i;
+    const auto k2 = static_cast<std::size_t>(sdpa.layout.first_magnitude_cone) + i;
     const double t = s1(o1[k]), u1 = s1(o1[k] + 1), u2 = s1(o1[k] + 2);
     Eigen::Matrix2d expected;
     expected << t + u1, u2, u2, t - u1;
-    REQUIRE((solver::smat(s2.segment(o1[k], 3), 2) - expected).norm() < 1e-13);
+    REQUIRE((solver::smat(s2.segment(o2[k2], 3), 2) - expected).norm() < 1e-13);
   }
-  REQUIRE((s1.head(o1[1]) - s2.head(o1[1])).norm() == 0.0);
+  // The LMI (18) is the same in both.
+  const auto l1 = static_cast<std::size_t>(soc.layout.lmi_cone);
+  const auto l2 = static_cast<std::size_t>(sdpa.layout.lmi_cone);
+  REQUIRE(o1[l1 + 1] - o1[l1] == o2[l2 + 1] - o2[l2]);
+  REQUIRE(
+      (s1.segment(o1[l1], o1[l1 + 1] - o1[l1]) - s2.segment(o2[l2], o2[l2 + 1] - o2[l2])).norm() ==
+      0.0);
 }

@@ -1,6 +1,7 @@
 // The optimal Q filter solved by the conic engine (reduced or P form), and the search for the
 // smallest feasible nk.
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -42,11 +43,17 @@ Feasibility feasibility(const QFilterSpec& spec, int fir_order, const QFilterSol
 // Solves a built problem (P form or reduced) and turns its solution into a design; without a
 // design and without an infeasibility certificate, the message gets the solver's reason.
 // With a cache, its Solver solves (same result as solver::solve with the cache's options).
+// A structure description of the built problem (the reduced form's) is handed to the engine, so
+// that BackendKind::automatic need not detect it again.
 template <class BuiltProblem>
 QFilterDesign solve_built(const BuiltProblem& built, const solver::Options& options,
                           QFilterSolverCache* cache = nullptr) {
-  const solver::SolveResult r =
-      cache != nullptr ? cache->solve(built.problem) : solver::solve(built.problem, options);
+  std::shared_ptr<const solver::StructureDescription> structure;
+  if constexpr (requires { built.structure; }) structure = built.structure;
+  solver::Options with_structure = options;
+  with_structure.known_structure = structure;
+  const solver::SolveResult r = cache != nullptr ? cache->solve(built.problem, structure)
+                                                 : solver::solve(built.problem, with_structure);
   QFilterDesign design = design_from_solution(built, qfilter_status_from_solver(r.status), r.x,
                                               r.iterations, r.solve_time_s);
   design.solver_backend = r.backend;
@@ -120,9 +127,9 @@ QFilterDesign design_optimal(const QFilterSpec& spec, const QFilterSolveOptions&
   check_design_memory(spec, options);  // before the problem is built
   if (options.formulation == QFilterFormulation::p_form)
     return solve_built(build_qfilter_problem(spec), options.solver, cache);
-  // With BackendKind::automatic the engine detects the diagonal-sum structure itself
-  // (select_backend gives default_reduced_backend()), and keeps its one safeguard: a small
-  // system whose refined structured solves lose accuracy near the end goes on with dense.
+  // With BackendKind::automatic the engine takes the diagonal-sum structure from the problem's
+  // description (select_backend gives default_reduced_backend()), and keeps its one safeguard: a
+  // small system whose refined structured solves lose accuracy near the end goes on with dense.
   return solve_reduced(build_qfilter_reduced_problem(spec), options.solver, cache);
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -13,7 +14,10 @@
 #include <Eigen/QR>
 #include <Eigen/SparseCore>
 
+#include "qdesign/soc3_lmi.hpp"
 #include "qshape/filters/qdesign/qfilter_problem.hpp"
+#include "qshape/solver/builder.hpp"
+#include "qshape/solver/diagonal_sum_structure.hpp"
 
 namespace qshape::filters {
 namespace {
@@ -50,65 +54,63 @@ Eigen::VectorXd reversed_padded_denominator(const ReducedFirFactors& f) {
   return padded(f.denominator, f.fir_length).reverse();
 }
 
-// The affine map s = h - G x, collected row by row; border coefficients are given per entry b_j
-// of X and converted to svec coordinates (x = sqrt(2) b_j).
-class RowCollector {
+// b_j = X(L, j) as expressions: the border of X.
+class Border {
  public:
-  explicit RowCollector(const QFilterReducedLayout& layout) : layout_(layout) {}
-  Index rows() const { return rows_; }
-  Index add_row() { return rows_++; }
-  void add(Index row, Index col, double value) {
-    if (value != 0.0) t_.emplace_back(static_cast<int>(row), static_cast<int>(col), value);
-  }
-  // value * b_j.
-  void add_border(Index row, Index j, double value) {
-    add(row, layout_.border_index(j), value * kInvSqrt2);
-  }
-  solver::SparseMatrix matrix(Index cols) const {
-    solver::SparseMatrix m(rows_, cols);
-    m.setFromTriplets(t_.begin(), t_.end());
-    return m;
+  Border(const solver::VariableBlock& x, Index fir_length) : x_(x), fir_length_(fir_length) {}
+  // constant + weights' b (zero weights skipped, so no explicit zeros reach A or G).
+  solver::LinearExpression combination(const Eigen::RowVectorXd& weights,
+                                       double constant = 0.0) const {
+    solver::LinearExpression e(constant);
+    for (Index j = 0; j < weights.size(); ++j)
+      if (weights(j) != 0.0) e.add(x_.entry(fir_length_, j), weights(j));
+    return e;
   }
 
  private:
-  const QFilterReducedLayout& layout_;
-  Index rows_ = 0;
-  std::vector<Triplet> t_;
+  const solver::VariableBlock& x_;
+  Index fir_length_;
 };
 
-// Row k: diag_k(Y) - r_a(k) x_c (svec coefficient 1 on diagonal 0, 1/sqrt(2) below it).
-void add_kyp_rows(const QFilterReducedLayout& layout, const Eigen::VectorXd& a,
-                  RowCollector& rows) {
-  const Index L = layout.fir_length;
+// Row k (KYP): diag_k(Y) - r_a(k) x_c = 0, r_a(k) = sum_j a_j a_{j+k}.
+void add_kyp_rows(const solver::VariableBlock& x, Index fir_length, const Eigen::VectorXd& a,
+                  solver::ProblemBuilder& builder) {
+  const Index L = fir_length;
   for (Index k = 0; k < L; ++k) {
-    const Index row = rows.add_row();
-    const double tau = k == 0 ? 1.0 : kInvSqrt2;
-    for (Index j = 0; j + k < L; ++j) rows.add(row, svec_index(j + k, j, layout.order), tau);
+    solver::LinearExpression e;
+    for (Index j = 0; j + k < L; ++j) e.add(x.entry(j + k, j));
     const double r = k < a.size() ? a.head(a.size() - k).dot(a.tail(a.size() - k)) : 0.0;
-    rows.add(row, layout.corner_index, -r);
+    if (r != 0.0) e.add(x.entry(L, L), -r);
+    builder.add_equality(e, 0.0, "kyp[" + std::to_string(k) + "]");
   }
 }
 
-// The rows of a linear map of the border given as a dense matrix over b (rows x L).
-void add_border_rows(const Eigen::MatrixXd& coefficients, RowCollector& rows) {
-  for (Index r = 0; r < coefficients.rows(); ++r) {
-    const Index row = rows.add_row();
-    for (Index j = 0; j < coefficients.cols(); ++j) rows.add_border(row, j, coefficients(r, j));
-  }
+// Equality rows coefficients * b = rhs, named prefix[r].
+void add_border_rows(const Border& border, const Eigen::MatrixXd& coefficients,
+                     const Eigen::VectorXd& rhs, const std::string& prefix,
+                     solver::ProblemBuilder& builder) {
+  for (Index r = 0; r < coefficients.rows(); ++r)
+    builder.add_equality(border.combination(coefficients.row(r)), rhs(r),
+                         prefix + "[" + std::to_string(r) + "]");
 }
 
-// The cones of one frequency bound: slack = constant + taps theta with theta = M b, so
-// h = constant and the border gets -(taps M).
-void add_bound_cones(const QFilterSpec& spec, const FrequencyBound& bound,
-                     const Eigen::MatrixXd& taps_from_border, RowCollector& rows,
-                     std::vector<double>& h, std::vector<solver::ConeSpec>& cones) {
-  for (const BoundCone& bc : bound_cones(bound, spec)) {
-    cones.push_back(bc.cone);
-    const Eigen::MatrixXd coefficient = bc.taps * taps_from_border;
-    for (Index r = 0; r < bc.cone.size(); ++r) {
-      const Index row = rows.add_row();
-      h.push_back(bc.constant(r));
-      for (Index j = 0; j < coefficient.cols(); ++j) rows.add_border(row, j, -coefficient(r, j));
+// The cones of the frequency bounds (19): slack = constant + taps theta with theta = M b, named
+// "bounds[i][k]" (cone k of bounds[i]).
+void add_bound_cones(const QFilterSpec& spec, const Border& border,
+                     const Eigen::MatrixXd& taps_from_border, solver::ProblemBuilder& builder) {
+  for (std::size_t i = 0; i < spec.bounds.size(); ++i) {
+    const std::vector<BoundCone> cones = bound_cones(spec.bounds[i], spec);
+    for (std::size_t k = 0; k < cones.size(); ++k) {
+      const BoundCone& bc = cones[k];
+      const std::string name = "bounds[" + std::to_string(i) + "][" + std::to_string(k) + "]";
+      if (bc.cone.kind != ConeKind::second_order)
+        throw std::logic_error(name + ": only second-order bound cones are supported");
+      const Eigen::MatrixXd coefficient = bc.taps * taps_from_border;
+      std::vector<solver::LinearExpression> entries;
+      for (Index r = 1; r < bc.cone.size(); ++r)
+        entries.push_back(border.combination(coefficient.row(r), bc.constant(r)));
+      builder.add_second_order_cone(border.combination(coefficient.row(0), bc.constant(0)), entries,
+                                    name);
     }
   }
 }
@@ -149,12 +151,6 @@ QFilterReducedProblem build_qfilter_reduced_problem(const QFilterSpec& spec) {
   const Index n_taps = spec.fir_order + 1;
   const Index L = out.factors.fir_length;
 
-  QFilterReducedLayout& layout = out.layout;
-  layout.fir_length = L;
-  layout.order = L + 1;
-  layout.corner_index = svec_index(L, L, layout.order);
-  const Index num_variables = solver::svec_size(layout.order);
-
   // T^+ and the left null space of C_beta from one Householder QR, C = Q [R1; 0]: T^+ = R1^-1 Q1'
   // and the last L - N columns of Q are an orthonormal basis of the left null space (C has full
   // column rank for any nonzero beta, being banded lower-trapezoidal with a nonzero diagonal
@@ -176,39 +172,40 @@ QFilterReducedProblem build_qfilter_reduced_problem(const QFilterSpec& spec) {
   // theta = M b with M = -T^+ J (g = -J b).
   const Eigen::MatrixXd taps_from_border = -out.taps_from_fir.rowwise().reverse();
 
-  solver::ConicProblem& problem = out.problem;
-  problem.name =
-      "qfilter reduced m=" + std::to_string(spec.delay) + " nk=" + std::to_string(spec.fir_order);
-  problem.c = Eigen::VectorXd::Zero(num_variables);
-  problem.c(layout.corner_index) = 1.0;
-
-  // Equality rows.
-  RowCollector a_rows(layout);
-  add_kyp_rows(layout, padded(out.factors.denominator, out.factors.denominator.size()), a_rows);
-  layout.range_row_offset = a_rows.rows();
-  layout.range_rows = L - n_taps;
-  // (N' J) b = 0 <=> N' g = 0.
-  add_border_rows(left_null.transpose().rowwise().reverse(), a_rows);
-  layout.causality_row_offset = a_rows.rows();
-  layout.causality_rows = spec.delay;
+  solver::ProblemBuilder builder("qfilter reduced m=" + std::to_string(spec.delay) +
+                                 " nk=" + std::to_string(spec.fir_order));
+  // x = svec(X), X >= 0 (cone 0); minimise x_c = X(L, L) = gamma.
+  const solver::VariableBlock x = builder.add_symmetric_matrix("X", L + 1, true);
+  builder.minimize(x.entry(L, L));
+  const Border border(x, L);
+  add_kyp_rows(x, L, padded(out.factors.denominator, out.factors.denominator.size()), builder);
+  // (N' J) b = 0 <=> N' g = 0: g in the range of C_beta.
+  add_border_rows(border, left_null.transpose().rowwise().reverse(),
+                  Eigen::VectorXd::Zero(L - n_taps), "range", builder);
+  // Causality (15): T theta = a_nf with theta = M b.
   const Eigen::MatrixXd t = causality_matrix(spec.notch_numerator, spec.delay, spec.fir_order);
-  add_border_rows(t * taps_from_border, a_rows);
-  problem.A = a_rows.matrix(num_variables);
-  problem.b = Eigen::VectorXd::Zero(a_rows.rows());
-  problem.b.tail(spec.delay) = causality_rhs(spec.notch_denominator, spec.delay);
+  add_border_rows(border, t * taps_from_border, causality_rhs(spec.notch_denominator, spec.delay),
+                  "causality", builder);
+  add_bound_cones(spec, border, taps_from_border, builder);
+  builder.set_structure(std::make_shared<solver::DiagonalSumDescription>());
 
-  // Cones: X in PSD (s = x), then the magnitude cones (19).
-  RowCollector g_rows(layout);
-  std::vector<double> h(static_cast<std::size_t>(num_variables), 0.0);
-  layout.psd_cone = 0;
-  problem.cones.push_back({ConeKind::psd, layout.order});
-  for (Index k = 0; k < num_variables; ++k) g_rows.add(g_rows.add_row(), k, -1.0);
-  layout.first_magnitude_cone = 1;
-  for (const FrequencyBound& bound : spec.bounds)
-    add_bound_cones(spec, bound, taps_from_border, g_rows, h, problem.cones);
-  problem.G = g_rows.matrix(num_variables);
-  problem.h = Eigen::Map<const Eigen::VectorXd>(h.data(), static_cast<Index>(h.size()));
-  solver::validate(problem);
+  solver::BuiltProblem built = builder.build();  // checks the diagonal-sum structure
+  out.problem = std::move(built.problem);
+  out.builder_layout = std::move(built.layout);
+  out.structure = std::move(built.structure);
+  const solver::ProblemLayout& names = out.builder_layout;
+  QFilterReducedLayout& layout = out.layout;
+  layout.fir_length = L;
+  layout.order = L + 1;
+  layout.corner_index = x.offset() + x.svec_index(L, L);
+  layout.range_row_offset = names.constraint("kyp[" + std::to_string(L - 1) + "]").first_row + 1;
+  layout.range_rows = L - n_taps;
+  layout.causality_row_offset = layout.range_row_offset + layout.range_rows;
+  layout.causality_rows = spec.delay;
+  layout.psd_cone = int(names.constraint("X").cone);
+  layout.first_magnitude_cone = int(out.problem.cones.size());
+  if (!spec.bounds.empty() && !bound_cones(spec.bounds.front(), spec).empty())
+    layout.first_magnitude_cone = int(names.constraint("bounds[0][0]").cone);
   return out;
 }
 
@@ -284,50 +281,79 @@ QFilterReducedSdpaDual build_qfilter_reduced_sdpa_dual(const QFilterReducedProbl
   const Index n_x = primal.num_variables();
   const Index n_y = primal.num_equalities();
   const Index n_cones = static_cast<Index>(primal.cones.size()) - 1;
-  const Index n_u = n_y + 3 * n_cones;
   // The primal's PSD rows of G are -I with h = 0 (checked): its dual slack is Z itself.
   if (primal.h.head(n_x).cwiseAbs().maxCoeff() != 0.0)
     throw std::invalid_argument("reduced: h is not zero on the PSD cone");
+  for (Index i = 1; i <= n_cones; ++i)
+    if (primal.cones[static_cast<std::size_t>(i)].kind != ConeKind::second_order ||
+        primal.cones[static_cast<std::size_t>(i)].dim != 3)
+      throw std::invalid_argument("reduced: cone " + std::to_string(i) + " is not SOC(3)");
   const solver::SparseMatrix g_soc = primal.G.bottomRows(primal.num_cone_rows() - n_x);
+
+  solver::ProblemBuilder builder(primal.name +
+                                 " (conic dual of the reduced form; optimal value = -gamma)");
+  // u = (y, z_1, .., z_p); minimise b'y + h'z (= -gamma at the optimum).
+  solver::VariableBlock y;
+  if (n_y > 0) y = builder.add_vector("y", n_y);
+  std::vector<solver::VariableBlock> z;
+  for (Index i = 0; i < n_cones; ++i)
+    z.push_back(builder.add_vector("z[" + std::to_string(i) + "]", 3));
+  solver::LinearExpression objective;
+  for (Index i = 0; i < n_y; ++i) objective.add_term(y[i], primal.b(i));
+  for (Index i = 0; i < n_cones; ++i)
+    for (Index k = 0; k < 3; ++k)
+      objective.add_term(z[static_cast<std::size_t>(i)][k], primal.h(n_x + 3 * i + k));
+  builder.minimize(objective);
+
+  // Block 0: Z = smat(c + A'y + G_soc'z) >= 0, one term per multiplier: smat of its column.
+  const solver::VariableBlock& x = reduced.builder_layout.block("X");
+  const Index n = x.matrix_order();
+  std::vector<Index> row_of(static_cast<std::size_t>(n_x)), col_of(row_of.size());
+  std::vector<double> scale(row_of.size());  // d X_rc / d svec(X)_k
+  for (Index c = 0; c < n; ++c)
+    for (Index r = c; r < n; ++r) {
+      const auto k = static_cast<std::size_t>(x.svec_index(r, c));
+      row_of[k] = r;
+      col_of[k] = c;
+      scale[k] = x.entry(r, c).terms().begin()->second;
+    }
+  auto smat_of = [&](const auto& entries) {  // (svec index, value) pairs
+    std::vector<Triplet> t;
+    for (const auto& [k, v] : entries) {
+      const auto kk = static_cast<std::size_t>(k);
+      t.emplace_back(int(row_of[kk]), int(col_of[kk]), scale[kk] * v);
+      if (row_of[kk] != col_of[kk]) t.emplace_back(int(col_of[kk]), int(row_of[kk]), scale[kk] * v);
+    }
+    solver::SparseMatrix m(n, n);
+    m.setFromTriplets(t.begin(), t.end());
+    return m;
+  };
+  auto column = [](const solver::SparseMatrix& transposed, Index j) {
+    std::vector<std::pair<Index, double>> entries;
+    for (solver::SparseMatrix::InnerIterator it(transposed, j); it; ++it)
+      entries.emplace_back(it.row(), it.value());
+    return entries;
+  };
+  std::vector<std::pair<Index, double>> c_entries;
+  for (Index k = 0; k < n_x; ++k)
+    if (primal.c(k) != 0.0) c_entries.emplace_back(k, primal.c(k));
+  std::vector<solver::ProblemBuilder::SparseLmiTerm> terms;
+  const solver::SparseMatrix at = primal.A.transpose();
+  const solver::SparseMatrix gt = g_soc.transpose();
+  for (Index i = 0; i < n_y; ++i) terms.push_back({y[i], smat_of(column(at, i))});
+  for (Index i = 0; i < n_cones; ++i)
+    for (Index k = 0; k < 3; ++k)
+      terms.push_back({z[static_cast<std::size_t>(i)][k], smat_of(column(gt, 3 * i + k))});
+  builder.add_lmi(smat_of(c_entries), terms, "Z");
+  // Blocks 1..: z_i = (t, u1, u2) in SOC(3) as [t + u1, u2; u2, t - u1] >= 0.
+  for (Index i = 0; i < n_cones; ++i) {
+    const solver::VariableBlock& zi = z[static_cast<std::size_t>(i)];
+    detail::add_soc3_as_lmi(zi[0], zi[1], zi[2], zi.name(), builder);
+  }
 
   QFilterReducedSdpaDual out;
   out.equality_multipliers = n_y;
-  solver::ConicProblem& dual = out.problem;
-  dual.name = primal.name + " (conic dual of the reduced form; optimal value = -gamma)";
-  dual.c.resize(n_u);
-  dual.c << primal.b, primal.h.tail(3 * n_cones);  // minimise b'y + h'z  (= -gamma at optimum)
-  // Block 0: svec(Z) = c + A'y + G_soc'z >= 0  <=>  s = h_d - G_d u with h_d = c, G_d = -[A' G'].
-  std::vector<Triplet> t;
-  const solver::SparseMatrix at = primal.A.transpose();
-  const solver::SparseMatrix gt = g_soc.transpose();
-  for (Index k = 0; k < at.outerSize(); ++k)
-    for (solver::SparseMatrix::InnerIterator it(at, k); it; ++it)
-      t.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), -it.value());
-  for (Index k = 0; k < gt.outerSize(); ++k)
-    for (solver::SparseMatrix::InnerIterator it(gt, k); it; ++it)
-      t.emplace_back(static_cast<int>(it.row()), static_cast<int>(n_y + it.col()), -it.value());
-  dual.cones.push_back({ConeKind::psd, primal.cones[0].dim});
-  // Blocks 1..: (t, u1, u2) -> svec([t + u1, u2; u2, t - u1]) = (t + u1, sqrt2 u2, t - u1).
-  for (Index i = 0; i < n_cones; ++i) {
-    if (primal.cones[static_cast<std::size_t>(i + 1)].kind != ConeKind::second_order ||
-        primal.cones[static_cast<std::size_t>(i + 1)].dim != 3)
-      throw std::invalid_argument("reduced: cone " + std::to_string(i + 1) + " is not SOC(3)");
-    const int row = static_cast<int>(n_x + 3 * i);
-    const int col = static_cast<int>(n_y + 3 * i);
-    t.emplace_back(row, col, -1.0);
-    t.emplace_back(row, col + 1, -1.0);
-    t.emplace_back(row + 1, col + 2, -std::numbers::sqrt2);
-    t.emplace_back(row + 2, col, -1.0);
-    t.emplace_back(row + 2, col + 1, 1.0);
-    dual.cones.push_back({ConeKind::psd, 2});
-  }
-  dual.G.resize(n_x + 3 * n_cones, n_u);
-  dual.G.setFromTriplets(t.begin(), t.end());
-  dual.h = Eigen::VectorXd::Zero(n_x + 3 * n_cones);
-  dual.h.head(n_x) = primal.c;
-  dual.A.resize(0, n_u);
-  dual.b.resize(0);
-  solver::validate(dual);
+  out.problem = builder.build().problem;
   return out;
 }
 

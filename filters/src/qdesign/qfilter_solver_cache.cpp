@@ -12,13 +12,17 @@ QFilterSolverCache::~QFilterSolverCache() = default;
 QFilterSolverCache::QFilterSolverCache(QFilterSolverCache&&) noexcept = default;
 QFilterSolverCache& QFilterSolverCache::operator=(QFilterSolverCache&&) noexcept = default;
 
-solver::SolveResult QFilterSolverCache::solve(const solver::ConicProblem& problem) {
+solver::SolveResult QFilterSolverCache::solve(
+    const solver::ConicProblem& problem,
+    std::shared_ptr<const solver::StructureDescription> structure) {
   if (solver_ && solver_->has_shape_of(problem)) {
     solver_->update(problem);
     ++reused_;
   } else {
     solver_.reset();  // before the new one: at most one set-up in memory
-    solver_ = std::make_unique<solver::Solver>(problem, options_.solver);
+    solver::Options options = options_.solver;
+    options.known_structure = std::move(structure);
+    solver_ = std::make_unique<solver::Solver>(problem, options);
   }
   return solver_->solve();
 }

@@ -3,13 +3,19 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "qshape/solver/builder.hpp"
 #include "qshape/solver/diagonal_sum_structure.hpp"
 
 namespace qshape::solver {
 
 KktBackend::~KktBackend() = default;
 
-BackendKind select_backend(const ConicProblem& problem) {
+BackendKind select_backend(const ConicProblem& problem,
+                           const StructureDescription* known_structure) {
+  // The builder checked the description on the unscaled problem; the equilibration keeps it
+  // (diagonal_sum_structure.hpp allows any positive scaling of the PSD rows).
+  if (known_structure != nullptr && known_structure->kind() == kDiagonalSumKind)
+    return BackendKind::diagonal_sum;
   if (!diagonal_sum_mismatch(problem)) return BackendKind::diagonal_sum;
   const Index n = problem.num_variables();
   const Index p = problem.num_equalities();
@@ -31,7 +37,8 @@ BackendKind select_backend(const ConicProblem& problem) {
 
 std::unique_ptr<KktBackend> make_kkt_backend(BackendKind kind, const ConicProblem& scaled_problem,
                                              const Options& options) {
-  if (kind == BackendKind::automatic) kind = select_backend(scaled_problem);
+  if (kind == BackendKind::automatic)
+    kind = select_backend(scaled_problem, options.known_structure.get());
   std::unique_ptr<KktBackend> backend;
   switch (kind) {
     case BackendKind::automatic:

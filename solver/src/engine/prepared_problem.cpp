@@ -4,7 +4,9 @@ namespace qshape::solver::detail {
 namespace {
 
 BackendKind resolve_kind(const ConicProblem& problem, const Options& options) {
-  return options.backend == BackendKind::automatic ? select_backend(problem) : options.backend;
+  return options.backend == BackendKind::automatic
+             ? select_backend(problem, options.known_structure.get())
+             : options.backend;
 }
 
 void equilibrate_into(PreparedProblem& prepared, const Options& options) {

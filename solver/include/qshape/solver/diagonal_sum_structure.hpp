@@ -25,6 +25,7 @@
 #include <optional>
 #include <string>
 
+#include "qshape/solver/builder.hpp"
 #include "qshape/solver/problem.hpp"
 
 namespace qshape::solver {
@@ -32,5 +33,18 @@ namespace qshape::solver {
 // std::nullopt when `problem` has the structure above, else the first reason it does not
 // (naming the row or cone).
 std::optional<std::string> diagonal_sum_mismatch(const ConicProblem& problem);
+
+// StructureDescription::kind() of the description below.
+inline constexpr const char* kDiagonalSumKind = "diagonal_sum";
+
+// The structure above as a builder's StructureDescription (builder.hpp): a builder that writes
+// a problem of this form attaches it, and BackendKind::automatic then picks diagonal_sum
+// without detecting it again (Options::known_structure).
+class DiagonalSumDescription : public StructureDescription {
+ public:
+  std::string kind() const override { return kDiagonalSumKind; }
+  // diagonal_sum_mismatch(problem).
+  std::optional<std::string> mismatch(const ConicProblem& problem) const override;
+};
 
 }  // namespace qshape::solver

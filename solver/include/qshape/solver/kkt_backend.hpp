@@ -126,7 +126,9 @@ class KktBackend {
 //              (SDPA-form problems);
 //   dense      when n + p + m <= 300 or the KKT matrix is more than 20 % dense;
 //   sparse_ldl otherwise.
-BackendKind select_backend(const ConicProblem& problem);
+// A known structure (Options::known_structure) of kind "diagonal_sum" gives diagonal_sum directly.
+BackendKind select_backend(const ConicProblem& problem,
+                           const StructureDescription* known_structure = nullptr);
 
 // Builds (but does not analyze) the backend of this kind: select_backend() for automatic,
 // options.custom_backend for custom (std::invalid_argument if it is empty or returns null).

@@ -11,6 +11,7 @@
 namespace qshape::solver {
 
 class KktBackend;
+class StructureDescription;  // builder.hpp
 
 // Which implementation of the per-iteration KKT solve (see kkt_backend.hpp) to use.
 enum class BackendKind {
@@ -80,6 +81,11 @@ struct Options {
 
   BackendKind backend = BackendKind::automatic;
   KktBackendFactory custom_backend;  // required when backend == BackendKind::custom
+  // What the caller knows of the problem's structure (BuiltProblem::structure of builder.hpp),
+  // or null (default). With backend == automatic a description of kind "diagonal_sum" selects
+  // BackendKind::diagonal_sum without detecting the structure again; automatic's dense fallback
+  // stays. Other kinds are ignored.
+  std::shared_ptr<const StructureDescription> known_structure;
 
   // Throws std::invalid_argument naming the offending field ("options.<field>").
   void validate() const;

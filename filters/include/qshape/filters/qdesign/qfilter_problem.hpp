@@ -13,10 +13,18 @@
 // M = [A'PA - P, A'PB, C'; B'PA, B'PB - gamma, D; C, D, -gamma] for the realisation (A, B, C, D)
 // of the system whose H-infinity norm is minimised (K, or K after F_nf, or K after W F_nf). A and
 // B are fixed, C and D are linear in the taps, so M is affine in x.
+//
+// Built with solver::ProblemBuilder (qshape/solver/builder.hpp), which fixes the order of the
+// cones: P >= 0 (when asked for), then the bounds' second-order cones, then the LMI (18) (and in
+// SDPA form the bounds' 2x2 blocks after it). The builder's names: blocks "taps" (the free taps;
+// absent when none is free), "gamma" ("t" in the feasibility problem), "P"; constraints
+// "causality[i]", "brl", "P" (the positivity cone), "bounds[i][k]" (cone k of bounds[i]),
+// "bounded" (feasibility).
 #include <Eigen/Core>
 
 #include "qshape/filters/qdesign/qfilter_spec.hpp"
 #include "qshape/filters/systems/state_space.hpp"
+#include "qshape/solver/builder.hpp"
 #include "qshape/solver/problem.hpp"
 
 namespace qshape::filters {
@@ -75,6 +83,7 @@ struct QFilterConicProblem {
   QFilterSpec spec;
   solver::ConicProblem problem;
   QFilterLayout layout;
+  solver::ProblemLayout builder_layout;  // the builder's blocks and constraints, by name
   BrlRealisation realisation;
   Eigen::VectorXd fixed_taps;  // causal_taps(...), length m
 
@@ -94,8 +103,9 @@ QFilterConicProblem build_qfilter_problem(const QFilterSpec& spec);
 
 // The same problem in the form SDPA files can hold (what solver::io::write_sdpa accepts): causality
 // substituted (no equality rows), and every SOC(3) cone (t, u1, u2) of (19) written as the 2x2 PSD
-// cone [t + u1, u2; u2, t - u1] >= 0, which holds iff t >= ||(u1, u2)||. Same variables, layout
-// and optimum as build_qfilter_problem with CausalityForm::substituted.
+// cone [t + u1, u2; u2, t - u1] >= 0, which holds iff t >= ||(u1, u2)||. Same variables and
+// optimum as build_qfilter_problem with CausalityForm::substituted (the bounds' cones follow the
+// LMI (18) here).
 QFilterConicProblem build_qfilter_sdpa_problem(const QFilterSpec& spec);
 
 // The feasibility part alone: causality and the magnitude cones, with objective

@@ -45,10 +45,16 @@
 // T^+ = (C_beta' C_beta)^{-1} C_beta' is the fixed left inverse (theta = T^+ g exactly when g is in
 // the range of C_beta); for k_hinf C_beta = I and theta = -J b directly.
 // spec.lmi_form and spec.causality do not apply to this form (there is no P and no tap variable).
+// Built with solver::ProblemBuilder (qshape/solver/builder.hpp) under the names: block "X";
+// constraints "X" (its PSD cone), "kyp[k]", "range[r]", "causality[i]", "bounds[i][k]" (cone k of
+// bounds[i]); the built problem carries a solver::DiagonalSumDescription.
 #include <Eigen/Core>
 
+#include <memory>
 #include "qshape/filters/qdesign/qfilter_spec.hpp"
 #include "qshape/filters/systems/polynomial.hpp"
+
+#include "qshape/solver/builder.hpp"
 #include "qshape/solver/problem.hpp"
 
 namespace qshape::filters {
@@ -82,6 +88,10 @@ struct QFilterReducedProblem {
   QFilterSpec spec;
   solver::ConicProblem problem;
   QFilterReducedLayout layout;
+  solver::ProblemLayout builder_layout;  // the builder's blocks and constraints, by name
+  // The diagonal-sum description (qshape/solver/diagonal_sum_structure.hpp), for
+  // solver::Options::known_structure.
+  std::shared_ptr<const solver::StructureDescription> structure;
   ReducedFirFactors factors;
   Eigen::MatrixXd taps_from_fir;  // T^+, N x L: theta = T^+ g (identity for k_hinf)
   Eigen::VectorXd fixed_taps;     // causal_taps(...), length m

@@ -12,7 +12,8 @@
 
 namespace qshape::solver {
 class Solver;
-}
+class StructureDescription;
+}  // namespace qshape::solver
 
 namespace qshape::filters {
 
@@ -27,8 +28,10 @@ class QFilterSolverCache {
 
   const QFilterSolveOptions& options() const { return options_; }
   // Solves `problem` with options().solver: by the held Solver when it has this shape, else by a
-  // new one that is kept.
-  solver::SolveResult solve(const solver::ConicProblem& problem);
+  // new one that is kept, given `structure` (the problem's description, or null) as
+  // solver::Options::known_structure.
+  solver::SolveResult solve(const solver::ConicProblem& problem,
+                            std::shared_ptr<const solver::StructureDescription> structure = {});
   // Solves that found the shape of the previous one (for logs and tests).
   long long reused() const { return reused_; }
 
