@@ -26,7 +26,7 @@ QFilterSolveOptions reduced_dense() {
   return o;
 }
 
-QFilterSolveOptions p_form() {
+QFilterSolveOptions p_form_options() {
   QFilterSolveOptions o;
   o.formulation = QFilterFormulation::p_form;
   return o;
@@ -112,7 +112,7 @@ TEST_CASE("P-form solution maps into the reduced problem and back", "[qfilter][r
   for (auto objective : {QFilterObjective::k_hinf, QFilterObjective::sensitivity_hinf}) {
     QFilterSpec spec = paper_row(2, 8);
     spec.objective = objective;
-    const QFilterDesign d = design_optimal_qfilter(spec, p_form());
+    const QFilterDesign d = design_optimal_qfilter(spec, p_form_options());
     REQUIRE(d.status == QFilterStatus::optimal);
     const QFilterReducedProblem r = build_qfilter_reduced_problem(spec);
     // For the sensitivity objective the P of (18) lives in another realisation; build the
@@ -159,7 +159,7 @@ TEST_CASE("reduced form (dense and default backends) and P form agree to 1e-7 on
     if (c.objective == QFilterObjective::weighted_sensitivity_hinf) spec = weighted(spec);
     if (c.extra_constraint) spec.bounds.push_back(QPointBound{2500.0, -15.0});
     INFO("m " << c.m << " nk " << c.nk << " objective " << static_cast<int>(c.objective));
-    const QFilterDesign full = design_optimal_qfilter(spec, p_form());
+    const QFilterDesign full = design_optimal_qfilter(spec, p_form_options());
     REQUIRE(full.status == QFilterStatus::optimal);
     for (const QFilterSolveOptions& options : {reduced_dense(), QFilterSolveOptions{}}) {
       const QFilterDesign reduced = design_optimal_qfilter(spec, options);
@@ -214,7 +214,7 @@ TEST_CASE("sensitivity objective at m = 0: the achieved norm is gamma to 1e-6 fo
   for (int nk = 4; nk <= 12; ++nk) {
     QFilterSpec spec = paper_row(0, nk);
     spec.objective = QFilterObjective::sensitivity_hinf;
-    const QFilterDesign full = design_optimal_qfilter(spec, p_form());
+    const QFilterDesign full = design_optimal_qfilter(spec, p_form_options());
     const QFilterDesign reduced = design_optimal_qfilter(spec);
     INFO("nk " << nk << ": " << reduced.message << " / " << full.message);
     REQUIRE(full.status == QFilterStatus::optimal);
@@ -238,7 +238,7 @@ TEST_CASE("reduced form with a weight vanishing at Nyquist agrees with the P for
   QFilterSpec spec = paper_row(2, 9);
   spec.objective = QFilterObjective::weighted_sensitivity_hinf;
   spec.weight = TransferFunction({0.5, 0.5}, {1.0, -0.2}, spec.sample_time());
-  const QFilterDesign full = design_optimal_qfilter(spec, p_form());
+  const QFilterDesign full = design_optimal_qfilter(spec, p_form_options());
   const QFilterDesign reduced = design_optimal_qfilter(spec);
   INFO(reduced.message << " / " << full.message);
   REQUIRE(full.status == QFilterStatus::optimal);
@@ -265,7 +265,7 @@ TEST_CASE("reduced form: infeasible specification is a status naming the constra
 }
 
 TEST_CASE("solve options: formulation and backend validation", "[qfilter][reduced]") {
-  QFilterSolveOptions o = p_form();
+  QFilterSolveOptions o = p_form_options();
   o.solver.backend = BackendKind::diagonal_sum;
   CHECK_THROWS_WITH(o.validate(), Catch::Contains("options.solver.backend"));
   CHECK_THROWS_WITH(design_optimal_qfilter(paper_row(2, 4), o),

@@ -26,14 +26,6 @@ namespace {
 
 using Triplet = Eigen::Triplet<double>;
 
-// svec index of X(i, j), i >= j (problem.hpp: lower triangle, column by column).
-Index svec_index(Index n, Index i, Index j) {
-  return j * n - j * (j - 1) / 2 + (i - j);
-}
-double svec_factor(Index i, Index j) {
-  return i == j ? 1.0 : M_SQRT1_2;
-}  // x_q -> X_ij
-
 struct RandomCase {
   Index leading;
   Index border_rows;

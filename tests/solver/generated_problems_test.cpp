@@ -41,15 +41,6 @@ const std::vector<Mix>& mixes() {
   return all;
 }
 
-// svec index of X(i, j), i >= j (problem.hpp: lower triangle, column by column), and the factor
-// from x_q to X_ij.
-Index svec_index(Index n, Index i, Index j) {
-  return j * n - j * (j - 1) / 2 + (i - j);
-}
-double svec_factor(Index i, Index j) {
-  return i == j ? 1.0 : M_SQRT1_2;
-}
-
 // A planted problem with the structure of diagonal_sum_structure.hpp: x = svec(X), X of order
 // L + 1; cones psd(L + 1) with G rows -I, a second-order cone of order 3 and an orthant of 2 rows
 // whose G rows touch only the last row of X; A has one row per diagonal k of the leading L x L

@@ -2,6 +2,7 @@
 // Helpers of the solver tests: problem builders, an independent verifier of solutions and
 // certificates (its own residuals and cone checks by eigenvalues, no engine code), and an
 // SCS-style generator of random problems with a known optimal primal-dual pair.
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -12,6 +13,11 @@
 namespace qshape::solver::testing {
 
 SparseMatrix sparse(const Eigen::MatrixXd& dense);
+
+// The factor from svec entry (i, j) to the matrix entry X_ij: 1 on the diagonal, 1/sqrt(2) off it.
+inline double svec_factor(Index i, Index j) {
+  return i == j ? 1.0 : 1.0 / std::numbers::sqrt2;
+}
 
 // n independent standard normal entries.
 Vector random_vector(Index n, std::mt19937& rng);

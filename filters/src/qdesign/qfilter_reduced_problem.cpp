@@ -28,11 +28,6 @@ using Triplet = Eigen::Triplet<double, int>;
 
 constexpr double kInvSqrt2 = 1.0 / std::numbers::sqrt2;
 
-// Index of (row, col), row >= col, in svec of an order-n matrix (lower triangle, column-major).
-Index svec_index(Index row, Index col, Index n) {
-  return col * n - col * (col - 1) / 2 + (row - col);
-}
-
 Eigen::VectorXd padded(const Polynomial& p, Index length) {
   Eigen::VectorXd v = Eigen::VectorXd::Zero(length);
   for (Index i = 0; i < length && i < static_cast<Index>(p.size()); ++i)
@@ -118,7 +113,7 @@ void add_bound_cones(const QFilterSpec& spec, const Border& border,
 }  // namespace
 
 Index QFilterReducedLayout::border_index(Index j) const {
-  return svec_index(fir_length, j, order);
+  return solver::svec_index(order, fir_length, j);
 }
 
 ReducedFirFactors reduced_fir_factors(const QFilterSpec& spec) {

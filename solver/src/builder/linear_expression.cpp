@@ -19,9 +19,7 @@ Index VariableBlock::svec_index(Index i, Index j) const {
     throw std::invalid_argument("variable block \"" + name_ + "\": entry (" + std::to_string(i) +
                                 ", " + std::to_string(j) + ") out of range (order " +
                                 std::to_string(order_) + ")");
-  if (i < j) std::swap(i, j);
-  // Columns 0..j-1 of the lower triangle hold n + (n-1) + .. + (n-j+1) entries.
-  return j * order_ - j * (j - 1) / 2 + (i - j);
+  return solver::svec_index(order_, i, j);
 }
 
 LinearExpression VariableBlock::entry(Index i, Index j) const {

@@ -7,7 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "io/svec_index.hpp"
+#include "io/svec_scaling.hpp"
 #include "io/text_scanner.hpp"
 #include "qshape/solver/io/cbf_format.hpp"
 
@@ -311,7 +311,7 @@ class CbfParser {
     const Index j = index(j_token, section + " PSD variable", model_.psdvar_order.size());
     const Index order = model_.psdvar_order[static_cast<std::size_t>(j)];
     const auto [k, l] = matrix_position(section, k_token, l_token, order);
-    return {model_.psdvar_column[static_cast<std::size_t>(j)] + detail::svec_row(order, k, l),
+    return {model_.psdvar_column[static_cast<std::size_t>(j)] + svec_index(order, k, l),
             k == l ? 1.0 : M_SQRT2};
   }
 
@@ -401,7 +401,7 @@ class CbfParser {
     const Index order = model_.psdcon_order[static_cast<std::size_t>(i)];
     const auto [k, l] = matrix_position(section, k_token, l_token, order);
     factor = k == l ? 1.0 : M_SQRT2;
-    return model_.psdcon_row[static_cast<std::size_t>(i)] + detail::svec_row(order, k, l);
+    return model_.psdcon_row[static_cast<std::size_t>(i)] + svec_index(order, k, l);
   }
 
   void read_hcoord() {

@@ -7,7 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "io/svec_index.hpp"
+#include "io/svec_scaling.hpp"
 #include "io/text_scanner.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
 
@@ -143,7 +143,7 @@ class ProblemBuilder {
   // value arrives as a long double: svec multiplies it by sqrt(2), and doing that in extended
   // precision makes write -> read exact (see write_sdpa).
   void add(Index matno, const SdpaBlock& block, Index i, Index j, long double value) {
-    const Index row = block.offset + (block.diagonal ? i : detail::svec_row(block.order, i, j));
+    const Index row = block.offset + (block.diagonal ? i : svec_index(block.order, i, j));
     const long double scaled = i == j ? value : value * detail::sqrt2_long;
     const double entry = -static_cast<double>(scaled);
     if (!std::isfinite(entry))
@@ -214,7 +214,7 @@ void read_sparse_entries(TextScanner& scanner, const SdpaHeader& header, Problem
     const long double value = i == j ? scanner.parse_double(tokens[4], "value")
                                      : scanner.parse_long_double(tokens[4], "value");
     const Index row =
-        block.offset + (block.diagonal ? i - 1 : detail::svec_row(block.order, i - 1, j - 1));
+        block.offset + (block.diagonal ? i - 1 : svec_index(block.order, i - 1, j - 1));
     const auto [where, inserted] =
         first_line.try_emplace(matno * (header.num_rows + 1) + row, scanner.line_number());
     if (!inserted)
@@ -244,7 +244,7 @@ void read_dense_matrices(TokenStream& stream, const SdpaHeader& header, ProblemB
           const std::string what =
               where + " entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")";
           const long double value = scanner.parse_long_double(stream.next(what), what);
-          const auto k = static_cast<std::size_t>(detail::svec_row(block.order, i, j));
+          const auto k = static_cast<std::size_t>(svec_index(block.order, i, j));
           if (j > i) {
             upper[k] = value;
           } else if (j < i && upper[k] != value) {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "io/svec_index.hpp"
+#include "io/svec_scaling.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
 
 namespace qshape::solver::io {

@@ -61,6 +61,12 @@ std::vector<Index> cone_offsets(const std::vector<ConeSpec>& cones);
 
 // Helpers to move between symmetric matrices and svec vectors (see the convention above).
 Index svec_size(Index n);
+// Position of entry (i, j) = (j, i) of an order-n symmetric matrix in its svec (0-based; no range
+// check): the lower triangle column by column, so column c starts after n + (n-1) + .. + (n-c+1).
+inline Index svec_index(Index n, Index i, Index j) {
+  const Index row = i > j ? i : j, col = i > j ? j : i;
+  return col * n - col * (col - 1) / 2 + (row - col);
+}
 Vector svec(const Eigen::MatrixXd& symmetric);
 Eigen::MatrixXd smat(const Eigen::Ref<const Vector>& packed, Index n);
 
