@@ -8,11 +8,13 @@
 #include <catch2/catch.hpp>
 
 #include "config/case_study_config.hpp"
+#include "config_error.hpp"
 #include "qshape/filters/qdesign/frequency_bound.hpp"
 #include "test_data.hpp"
 
 namespace qe = qshape::experiments;
 namespace qf = qshape::filters;
+using qshape::testing::config_error;
 
 TEST_CASE("the built-in config holds the paper's case study", "[config]") {
   const qe::CaseStudyConfig c = qe::default_case_study_config();
@@ -53,80 +55,72 @@ TEST_CASE("a variant config overrides only the keys it sets", "[config]") {
 }
 
 TEST_CASE("config errors name the key and the line", "[config]") {
-  auto error_of = [](const std::string& text) {
-    try {
-      (void)qe::parse_case_study_config(text, "bad.toml");
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   SECTION("unknown key in a table") {
-    CHECK(error_of("[q1]\ncenter_hz = 900\nbw_hz = 400\n") ==
+    CHECK(config_error("[q1]\ncenter_hz = 900\nbw_hz = 400\n") ==
           "bad.toml:3: key 'q1.bw_hz': unknown key (known keys in [q1]: enabled, center_hz, "
           "bandwidth_hz, n_k)");
   }
   SECTION("unknown table") {
-    CHECK_THAT(error_of("\n[q3]\ncenter_hz = 1\n"),
+    CHECK_THAT(config_error("\n[q3]\ncenter_hz = 1\n"),
                Catch::StartsWith("bad.toml:2: key 'q3': unknown key"));
   }
   SECTION("unknown key in an array of tables") {
-    CHECK_THAT(error_of("[[disturbance.peak]]\ncenter_hz = 1000\nbandwidth_hz = 100\nrms = 1\n"
-                        "width = 3\n"),
+    CHECK_THAT(config_error("[[disturbance.peak]]\ncenter_hz = 1000\nbandwidth_hz = 100\nrms = 1\n"
+                            "width = 3\n"),
                Catch::StartsWith("bad.toml:5: key 'disturbance.peak[0].width': unknown key"));
   }
   SECTION("wrong type") {
-    CHECK(error_of("[q1]\n\nbandwidth_hz = \"wide\"\n") ==
+    CHECK(config_error("[q1]\n\nbandwidth_hz = \"wide\"\n") ==
           "bad.toml:3: key 'q1.bandwidth_hz': expected a positive number (Hz)");
-    CHECK(error_of("[q2]\nn_k = 3.5\n") ==
+    CHECK(config_error("[q2]\nn_k = 3.5\n") ==
           "bad.toml:2: key 'q2.n_k': expected an integer in [0, 512]");
-    CHECK(error_of("[output]\nfigures = 1\n") ==
+    CHECK(config_error("[output]\nfigures = 1\n") ==
           "bad.toml:2: key 'output.figures': expected true or false");
-    CHECK(error_of("q1 = 3\n") == "bad.toml:1: key 'q1': expected a table");
-    CHECK(error_of("[output]\nformats = [\"png\", \"jpg\"]\n") ==
+    CHECK(config_error("q1 = 3\n") == "bad.toml:1: key 'q1': expected a table");
+    CHECK(config_error("[output]\nformats = [\"png\", \"jpg\"]\n") ==
           "bad.toml:2: key 'output.formats[1]': expected \"png\" or \"svg\"");
   }
   SECTION("out of range") {
-    CHECK(error_of("[q1]\nbandwidth_hz = -400\n") ==
+    CHECK(config_error("[q1]\nbandwidth_hz = -400\n") ==
           "bad.toml:2: key 'q1.bandwidth_hz': expected a positive number (Hz), got -400");
-    CHECK(error_of("[plant]\nm1 = -1\n") ==
+    CHECK(config_error("[plant]\nm1 = -1\n") ==
           "bad.toml:2: key 'plant.m1': expected an integer in [0, 16], got -1");
-    CHECK(error_of("[simulation]\nwelch_overlap = 1.0\n") ==
+    CHECK(config_error("[simulation]\nwelch_overlap = 1.0\n") ==
           "bad.toml:2: key 'simulation.welch_overlap': expected a number in [0, 1), got 1");
-    CHECK(error_of("[disturbance]\nseed = -5\n") ==
+    CHECK(config_error("[disturbance]\nseed = -5\n") ==
           "bad.toml:2: key 'disturbance.seed': expected an integer in [0, 9223372036854775807], "
           "got -5");
-    CHECK(error_of("[q1]\ncenter_hz = inf\n") ==
+    CHECK(config_error("[q1]\ncenter_hz = inf\n") ==
           "bad.toml:2: key 'q1.center_hz': expected a positive number (Hz) (got a non-finite "
           "value)");
   }
   SECTION("cross-field checks") {
-    CHECK_THAT(error_of("[q2]\ncenter_hz = 14000\n"),
+    CHECK_THAT(config_error("[q2]\ncenter_hz = 14000\n"),
                Catch::StartsWith("bad.toml:2: key 'q2.center_hz': expected a frequency below "
                                  "Nyquist"));
-    CHECK_THAT(error_of("[q1]\nn_k = 0\n"),
+    CHECK_THAT(config_error("[q1]\nn_k = 0\n"),
                Catch::StartsWith("bad.toml:2: key 'q1.n_k': expected n_k + 1 >= plant.m1 = 2"));
-    CHECK_THAT(error_of("[simulation]\nwelch_segment_length = 1000000\n"),
+    CHECK_THAT(config_error("[simulation]\nwelch_segment_length = 1000000\n"),
                Catch::StartsWith("bad.toml:2: key 'simulation.welch_segment_length': expected at "
                                  "most simulation.samples"));
-    CHECK_THAT(error_of("[constraints]\nextra = [{ hz = 20000.0, db = -20.0 }]\n"),
+    CHECK_THAT(config_error("[constraints]\nextra = [{ hz = 20000.0, db = -20.0 }]\n"),
                Catch::StartsWith("bad.toml:2: key 'constraints.extra[0].hz'"));
-    CHECK_THAT(error_of("[constraints]\nextra = [{ hz = 2000.0 }]\n"),
+    CHECK_THAT(config_error("[constraints]\nextra = [{ hz = 2000.0 }]\n"),
                Catch::Contains("key 'constraints.extra[0].db': missing"));
   }
   SECTION("list elements and unset defaults are named at a line") {
     // An element of a list: the line of the list (paper.toml's fs = 26.4 kHz).
-    CHECK_THAT(error_of("[figure6]\nvcm_centers_hz = [100, 20000]\n"),
+    CHECK_THAT(config_error("[figure6]\nvcm_centers_hz = [100, 20000]\n"),
                Catch::StartsWith("bad.toml:2: key 'figure6.vcm_centers_hz[1]': expected a "
                                  "frequency below Nyquist"));
     // A default of [ieej] set in no file, out of range for the sample rate the user gave.
-    CHECK_THAT(error_of("[plant]\nmodel = \"ieej_benchmark\"\nsample_rate_hz = 5990\n[q1]\n"
-                        "center_hz = 1000\n[q2]\ncenter_hz = 2000\nbandwidth_hz = 500\n"),
+    CHECK_THAT(config_error("[plant]\nmodel = \"ieej_benchmark\"\nsample_rate_hz = 5990\n[q1]\n"
+                            "center_hz = 1000\n[q2]\ncenter_hz = 2000\nbandwidth_hz = 500\n"),
                Catch::StartsWith("bad.toml:3: key 'plant.sample_rate_hz': Nyquist") &&
                    Catch::Contains("default ieej.vcm_search_hz (up to 3000"));
   }
   SECTION("syntax error") {
-    CHECK_THAT(error_of("[q1]\ncenter_hz = = 3\n"),
+    CHECK_THAT(config_error("[q1]\ncenter_hz = = 3\n"),
                Catch::StartsWith("bad.toml:2: TOML syntax error"));
   }
 }
@@ -167,42 +161,34 @@ TEST_CASE("constraints.extra takes every bound kind as text or as a table", "[co
 }
 
 TEST_CASE("bad constraints.extra entries name the file, line and entry", "[config]") {
-  auto error_of = [](const std::string& text) {
-    try {
-      (void)qe::parse_case_study_config(text, "bad.toml");
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  CHECK_THAT(error_of("[constraints]\nextra = [\"sensitivity:abc:-6\"]\n"),
+  CHECK_THAT(config_error("[constraints]\nextra = [\"sensitivity:abc:-6\"]\n"),
              Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': hz: 'abc' is not a "
                                "number") &&
                  Catch::Contains("KIND one of q, sensitivity"));
-  CHECK_THAT(error_of("[constraints]\nextra = [\n  \"q:1:2\",\n  \"band:1:2\"]\n"),
+  CHECK_THAT(config_error("[constraints]\nextra = [\n  \"q:1:2\",\n  \"band:1:2\"]\n"),
              Catch::StartsWith("bad.toml:4: key 'constraints.extra[1]': unknown bound kind "
                                "'band' (known: q, sensitivity)"));
-  CHECK_THAT(error_of("[constraints]\nextra = [{ kind = \"band\", hz = 1.0, db = 2.0 }]\n"),
+  CHECK_THAT(config_error("[constraints]\nextra = [{ kind = \"band\", hz = 1.0, db = 2.0 }]\n"),
              Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': unknown bound kind "
                                "'band'"));
-  CHECK_THAT(error_of("[constraints]\nextra = [\"sensitivity:nan:-6\"]\n"),
+  CHECK_THAT(config_error("[constraints]\nextra = [\"sensitivity:nan:-6\"]\n"),
              Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': hz: 'nan' is not a "
                                "finite number"));
-  CHECK_THAT(error_of("[constraints]\nextra = [\"q:100:nan\"]\n"),
+  CHECK_THAT(config_error("[constraints]\nextra = [\"q:100:nan\"]\n"),
              Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': db: 'nan'"));
-  CHECK_THAT(error_of("[constraints]\nextra = [{ hz = nan, db = -6.0 }]\n"),
+  CHECK_THAT(config_error("[constraints]\nextra = [{ hz = nan, db = -6.0 }]\n"),
              Catch::StartsWith("bad.toml:2: key 'constraints.extra[0].hz'") &&
                  Catch::Contains("non-finite"));
-  CHECK_THAT(error_of("[constraints]\nextra = [{ kind = 3, hz = 1.0, db = 2.0 }]\n"),
+  CHECK_THAT(config_error("[constraints]\nextra = [{ kind = 3, hz = 1.0, db = 2.0 }]\n"),
              Catch::StartsWith("bad.toml:2: key 'constraints.extra[0].kind': expected a string"));
   CHECK_THAT(
-      error_of("[constraints]\nextra = [3]\n"),
+      config_error("[constraints]\nextra = [3]\n"),
       Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': expected \"[KIND:]HZ:DB\""));
   // Above Nyquist (13.2 kHz): validate_bound's check, at the entry's line.
-  CHECK_THAT(error_of("[constraints]\nextra = [\n  \"q:1:2\",\n  \"sensitivity:20000:-6\"]\n"),
+  CHECK_THAT(config_error("[constraints]\nextra = [\n  \"q:1:2\",\n  \"sensitivity:20000:-6\"]\n"),
              Catch::StartsWith("bad.toml:4: key 'constraints.extra[1].hz': 20000") &&
                  Catch::Contains("outside [0, fs/2]"));
-  CHECK_THAT(error_of("[constraints]\nextra = [\"-1:-6\"]\n"),
+  CHECK_THAT(config_error("[constraints]\nextra = [\"-1:-6\"]\n"),
              Catch::StartsWith("bad.toml:2: key 'constraints.extra[0].hz'"));
 }
 

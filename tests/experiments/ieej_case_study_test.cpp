@@ -14,9 +14,11 @@
 
 #include "case_study/ieej_case_study.hpp"
 #include "config/case_study_config.hpp"
+#include "config_error.hpp"
 #include "test_data.hpp"
 
 namespace qe = qshape::experiments;
+using qshape::testing::config_error;
 
 namespace {
 
@@ -235,34 +237,26 @@ TEST_CASE("the shortened IEEJ case reproduces the reported 9-case table", "[ieej
 }
 
 TEST_CASE("IEEJ config errors name the key and the line", "[ieej][config]") {
-  auto error_of = [](const std::string& text) {
-    try {
-      (void)qe::parse_case_study_config(text, "bad.toml");
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  CHECK(error_of("[q1]\ncenter_hz = \"auto\"\n") ==
+  CHECK(config_error("[q1]\ncenter_hz = \"auto\"\n") ==
         "bad.toml:2: key 'q1.center_hz': \"auto\" needs plant.model = \"ieej_benchmark\" (set a "
         "centre in Hz)");
-  CHECK(error_of("[q2]\ncenter_hz = \"peak\"\n") ==
+  CHECK(config_error("[q2]\ncenter_hz = \"peak\"\n") ==
         "bad.toml:2: key 'q2.center_hz': expected a positive number (Hz) or \"auto\"");
-  CHECK(error_of("[ieej]\nsubsteps = 4\n") ==
+  CHECK(config_error("[ieej]\nsubsteps = 4\n") ==
         "bad.toml:2: key 'ieej.substeps': only used with plant.model = \"ieej_benchmark\"");
-  CHECK_THAT(error_of("[plant]\nmodel = \"ieej\"\n"),
+  CHECK_THAT(config_error("[plant]\nmodel = \"ieej\"\n"),
              Catch::StartsWith("bad.toml:2: key 'plant.model': expected \"paper\"") &&
                  Catch::Contains("\"ieej_benchmark\""));
   const std::string ieej = shipped_config_text();
   const int seed_line = static_cast<int>(std::count(ieej.begin(), ieej.end(), '\n')) + 3;
-  CHECK_THAT(error_of(ieej + "\n[disturbance]\nseed = 3\n"),
+  CHECK_THAT(config_error(ieej + "\n[disturbance]\nseed = 3\n"),
              Catch::StartsWith("bad.toml:" + std::to_string(seed_line) +
                                ": key 'disturbance.seed': not used with plant.model"));
   const std::string reversed = with_value(ieej, "ieej", "vcm_search_hz", "[3000.0, 100.0]");
-  CHECK(error_of(reversed) ==
+  CHECK(config_error(reversed) ==
         "bad.toml:" + std::to_string(line_of(reversed, "vcm_search_hz =")) +
             ": key 'ieej.vcm_search_hz': expected [low, high] with low < high (Hz)");
-  CHECK_THAT(error_of(with_value(ieej, "ieej", "substeps", "0")),
+  CHECK_THAT(config_error(with_value(ieej, "ieej", "substeps", "0")),
              Catch::Contains("key 'ieej.substeps': expected an integer in [1, 1000], got 0"));
 }
 

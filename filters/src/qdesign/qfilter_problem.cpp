@@ -9,13 +9,13 @@
 
 #include <Eigen/SparseCore>
 
+#include "qdesign/named_bound_cones.hpp"
 #include "qdesign/soc3_lmi.hpp"
 #include "qshape/solver/builder.hpp"
 
 namespace qshape::filters {
 namespace {
 
-using solver::ConeKind;
 using solver::Index;
 using solver::LinearExpression;
 using solver::ProblemBuilder;
@@ -129,23 +129,17 @@ void add_brl_lmi(const BrlRealisation& real, const Taps& taps, const VariableBlo
 // named "bounds[i][k]" (bound i, its cone k). In SDPA form each SOC(3) is a 2x2 LMI (soc3_lmi.hpp).
 void add_bound_cones(const QFilterSpec& spec, const Taps& taps, bool sdpa,
                      ProblemBuilder& builder) {
-  for (std::size_t i = 0; i < spec.bounds.size(); ++i) {
-    const std::vector<BoundCone> cones = bound_cones(spec.bounds[i], spec);
-    for (std::size_t k = 0; k < cones.size(); ++k) {
-      const BoundCone& bc = cones[k];
-      const std::string name = "bounds[" + std::to_string(i) + "][" + std::to_string(k) + "]";
-      if (bc.cone.kind != ConeKind::second_order)
-        throw std::logic_error(name + ": only second-order bound cones are supported");
-      std::vector<LinearExpression> rows;
-      for (Index r = 0; r < bc.cone.size(); ++r)
-        rows.push_back(taps.combination(bc.taps.row(r), bc.constant(r)));
-      if (sdpa && bc.cone.dim == 3) {
-        detail::add_soc3_as_lmi(rows[0], rows[1], rows[2], name, builder);
-      } else {
-        const LinearExpression bound = rows.front();
-        rows.erase(rows.begin());
-        builder.add_second_order_cone(bound, rows, name);
-      }
+  for (const detail::NamedBoundCone& named : detail::second_order_bound_cones(spec)) {
+    const BoundCone& bc = named.cone;
+    std::vector<LinearExpression> rows;
+    for (Index r = 0; r < bc.cone.size(); ++r)
+      rows.push_back(taps.combination(bc.taps.row(r), bc.constant(r)));
+    if (sdpa && bc.cone.dim == 3) {
+      detail::add_soc3_as_lmi(rows[0], rows[1], rows[2], named.name, builder);
+    } else {
+      const LinearExpression bound = rows.front();
+      rows.erase(rows.begin());
+      builder.add_second_order_cone(bound, rows, named.name);
     }
   }
 }

@@ -14,6 +14,7 @@
 #include <Eigen/QR>
 #include <Eigen/SparseCore>
 
+#include "qdesign/named_bound_cones.hpp"
 #include "qdesign/soc3_lmi.hpp"
 #include "qshape/filters/qdesign/qfilter_problem.hpp"
 #include "qshape/solver/builder.hpp"
@@ -93,20 +94,14 @@ void add_border_rows(const Border& border, const Eigen::MatrixXd& coefficients,
 // "bounds[i][k]" (cone k of bounds[i]).
 void add_bound_cones(const QFilterSpec& spec, const Border& border,
                      const Eigen::MatrixXd& taps_from_border, solver::ProblemBuilder& builder) {
-  for (std::size_t i = 0; i < spec.bounds.size(); ++i) {
-    const std::vector<BoundCone> cones = bound_cones(spec.bounds[i], spec);
-    for (std::size_t k = 0; k < cones.size(); ++k) {
-      const BoundCone& bc = cones[k];
-      const std::string name = "bounds[" + std::to_string(i) + "][" + std::to_string(k) + "]";
-      if (bc.cone.kind != ConeKind::second_order)
-        throw std::logic_error(name + ": only second-order bound cones are supported");
-      const Eigen::MatrixXd coefficient = bc.taps * taps_from_border;
-      std::vector<solver::LinearExpression> entries;
-      for (Index r = 1; r < bc.cone.size(); ++r)
-        entries.push_back(border.combination(coefficient.row(r), bc.constant(r)));
-      builder.add_second_order_cone(border.combination(coefficient.row(0), bc.constant(0)), entries,
-                                    name);
-    }
+  for (const detail::NamedBoundCone& named : detail::second_order_bound_cones(spec)) {
+    const BoundCone& bc = named.cone;
+    const Eigen::MatrixXd coefficient = bc.taps * taps_from_border;
+    std::vector<solver::LinearExpression> entries;
+    for (Index r = 1; r < bc.cone.size(); ++r)
+      entries.push_back(border.combination(coefficient.row(r), bc.constant(r)));
+    builder.add_second_order_cone(border.combination(coefficient.row(0), bc.constant(0)), entries,
+                                  named.name);
   }
 }
 
