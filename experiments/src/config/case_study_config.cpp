@@ -1,6 +1,5 @@
 #include "config/case_study_config.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -284,14 +283,8 @@ class ConfigReader {
     number(et, item, "hz", non_negative, "a frequency >= 0 (Hz)", hz);
     number(et, item, "db", any, "a number (dB)", db);
     require_all_ = saved;
-    return kind + ":" + exact_text(hz) + ":" + exact_text(db);
-  }
-
-  // The shortest text that reads back to the same double.
-  static std::string exact_text(double v) {
-    char buffer[32];
-    const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, r.ptr);
+    return kind + ":" + filters::detail::format_bound_number(hz) + ":" +
+           filters::detail::format_bound_number(db);
   }
 
   void read_weights(const toml::table& t) {
