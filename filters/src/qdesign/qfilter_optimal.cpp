@@ -50,10 +50,12 @@ QFilterDesign solve_built(const BuiltProblem& built, const solver::Options& opti
                           QFilterSolverCache* cache = nullptr) {
   std::shared_ptr<const solver::StructureDescription> structure;
   if constexpr (requires { built.structure; }) structure = built.structure;
-  solver::Options with_structure = options;
-  with_structure.known_structure = structure;
-  const solver::SolveResult r = cache != nullptr ? cache->solve(built.problem, structure)
-                                                 : solver::solve(built.problem, with_structure);
+  const solver::SolveResult r = [&] {
+    if (cache != nullptr) return cache->solve(built.problem, structure);
+    solver::Options with_structure = options;
+    with_structure.known_structure = structure;
+    return solver::solve(built.problem, with_structure);
+  }();
   QFilterDesign design = design_from_solution(built, qfilter_status_from_solver(r.status), r.x,
                                               r.iterations, r.solve_time_s);
   design.solver_backend = r.backend;
