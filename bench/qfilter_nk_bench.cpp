@@ -1,7 +1,8 @@
 // The n_k sweep: time to solution of the optimal Q filter for the paper configuration
 // (fs 26.4 kHz, f0 1 kHz, bw 400 Hz, m 2, -50 dB at DC and Nyquist), every method side by side in
 // one run. For each n_k, in this order:
-//   structured/nk:N       reduced (P-free) form, structured diagonal-sum backend
+//   structured/nk:N       reduced (P-free) form, structured diagonal-sum backend, NT direction
+//   structured_hkm/nk:N   the same with the HKM direction (no eigenproblem per iteration)
 //   generic_p/nk:N        P form (LMI (18) with P as variables), generic engine, automatic backend
 //   generic_reduced/nk:N  the reduced form's SDPA dual (build_qfilter_reduced_sdpa_dual), generic
 //                         engine, automatic backend
@@ -11,7 +12,7 @@
 // and once, before the sweep, the closed-form SISO designs (their order is fixed by the method):
 //   closed_causal_unique/nk:1, closed_chen_tomizuka/nk:1, closed_binomial/order:N;
 // and after it, the structured method with p magnitude bounds (--bounds, at --bounds_nk):
-//   structured_bounds/nk:N/p:P.
+//   structured_bounds/nk:N/p:P and structured_hkm_bounds/nk:N/p:P.
 //
 // Time (the benchmark's manual time): CPU seconds of the solve. In process: thread CPU time of
 // building the conic problem + solver::solve, the steps of design_optimal_qfilter without the
@@ -84,13 +85,15 @@ struct PaperConfiguration {
   }
 };
 
-enum class OptimalMethod { structured, generic_p, generic_reduced };
+enum class OptimalMethod { structured, structured_hkm, generic_p, generic_reduced };
 enum class SdpaFileForm { p_form, reduced };
 
 std::string_view to_string(OptimalMethod method) {
   switch (method) {
     case OptimalMethod::structured:
       return "structured";
+    case OptimalMethod::structured_hkm:
+      return "structured_hkm";
     case OptimalMethod::generic_p:
       return "generic_p";
     case OptimalMethod::generic_reduced:
@@ -110,8 +113,9 @@ struct SweepOptions {
   // machine (measured 2026-12-13: generic_p 56 s at 64; CSDP 93 s, SDPA 25 s on the P form at 96;
   // CSDP 19 s on the reduced form at 256), or the end of the sweep.
   std::map<std::string, int> max_nk{
-      {"structured", 1024}, {"generic_p", 64},     {"generic_reduced", 512}, {"csdp_p", 96},
-      {"sdpa_p", 96},       {"csdp_reduced", 256}, {"sdpa_reduced", 256}};
+      {"structured", 1024}, {"structured_hkm", 1024}, {"generic_p", 64},
+      {"generic_reduced", 512}, {"csdp_p", 96},        {"sdpa_p", 96},
+      {"csdp_reduced", 256},    {"sdpa_reduced", 256}};
   int max_nk_verify = 256;  // verification (H-infinity level sets, LMI eigenvalues) up to here
   // KKT backend of the structured method: "diagonal_sum" (the structured backend, forced) or
   // "default" (whatever default_reduced_backend() returns).
@@ -162,9 +166,12 @@ OptimalSolve solve_optimal(OptimalMethod method, const qf::QFilterSpec& spec,
   const qs::ConicProblem* problem = nullptr;
   switch (method) {
     case OptimalMethod::structured:
+    case OptimalMethod::structured_hkm:
       run.reduced = qf::build_qfilter_reduced_problem(spec);
       problem = &run.reduced->problem;
       solver_options.backend = structured_backend(options);
+      if (method == OptimalMethod::structured_hkm)
+        solver_options.psd_direction = qs::PsdDirection::hkm;
       break;
     case OptimalMethod::generic_p:
       run.p_form = qf::build_qfilter_problem(spec);
@@ -355,8 +362,8 @@ void register_sweep(const SweepOptions& options) {
     PaperConfiguration{}.spec(nk).validate();  // nk >= m - 1: std::invalid_argument otherwise
     const auto wanted = [&](const std::string& method) { return nk <= options.max_nk.at(method); };
     const std::string suffix = "/nk:" + std::to_string(nk);
-    for (const OptimalMethod method :
-         {OptimalMethod::structured, OptimalMethod::generic_p, OptimalMethod::generic_reduced}) {
+    for (const OptimalMethod method : {OptimalMethod::structured, OptimalMethod::structured_hkm,
+                                       OptimalMethod::generic_p, OptimalMethod::generic_reduced}) {
       const std::string name(to_string(method));
       if (!wanted(name)) continue;
       configure(benchmark::RegisterBenchmark((name + suffix).c_str(), bench_optimal, method,
@@ -388,14 +395,15 @@ qf::QFilterSpec spec_with_bounds(int nk, int bounds) {
 }
 
 void register_bounds_sweep(const SweepOptions& options) {
-  for (const int bounds : options.bounds_values) {
-    configure(
-        benchmark::RegisterBenchmark(("structured_bounds/nk:" + std::to_string(options.bounds_nk) +
-                                      "/p:" + std::to_string(bounds))
-                                         .c_str(),
-                                     bench_optimal, OptimalMethod::structured,
-                                     spec_with_bounds(options.bounds_nk, bounds), options));
-  }
+  for (const int bounds : options.bounds_values)
+    for (const OptimalMethod method : {OptimalMethod::structured, OptimalMethod::structured_hkm}) {
+      const std::string name = method == OptimalMethod::structured ? "structured_bounds"
+                                                                   : "structured_hkm_bounds";
+      configure(benchmark::RegisterBenchmark(
+          (name + "/nk:" + std::to_string(options.bounds_nk) + "/p:" + std::to_string(bounds))
+              .c_str(),
+          bench_optimal, method, spec_with_bounds(options.bounds_nk, bounds), options));
+    }
 }
 
 void print_help_footer() {

@@ -17,10 +17,11 @@ import json
 import math
 import sys
 
-SWEEP_METHODS = ["structured", "generic_p", "generic_reduced", "csdp_p", "sdpa_p",
-                 "csdp_reduced", "sdpa_reduced"]
+SWEEP_METHODS = ["structured", "structured_hkm", "generic_p", "generic_reduced", "csdp_p",
+                 "sdpa_p", "csdp_reduced", "sdpa_reduced"]
 TITLES = {
     "structured": "structured (reduced form, diagonal-sum backend)",
+    "structured_hkm": "structured, HKM direction",
     "generic_p": "qshape generic engine, P form",
     "generic_reduced": "qshape generic engine, reduced form (SDPA dual)",
     "csdp_p": "CSDP, P form",
@@ -231,16 +232,17 @@ def markdown(rows, machine, load):
     out.append("- >= 1000x vs SDPA on the P form at n_k = 96: "
                + (f"{ratio:.3g}x, {verdict(ratio >= 1000)}" if ratio else "not measured"))
     out.extend(bounds_section(rows))
+    out.extend(bounds_section(rows, "structured_hkm_bounds", "structured, HKM direction"))
     return "\n".join(out) + "\n"
 
 
-def bounds_section(rows):
-    """The structured method against the number p of magnitude bounds (structured_bounds rows)."""
-    rows = sorted((r for r in rows if r["method"] == "structured_bounds" and r["bounds"]),
+def bounds_section(all_rows, method="structured_bounds", title="structured"):
+    """One structured method against the number p of magnitude bounds (its `method` rows)."""
+    rows = sorted((r for r in all_rows if r["method"] == method and r["bounds"]),
                   key=lambda r: r["bounds"])
     if not rows:
         return []
-    out = ["", f"Magnitude bounds (structured, n_k = {rows[0]['nk']}):", "",
+    out = ["", f"Magnitude bounds ({title}, n_k = {rows[0]['nk']}):", "",
            "| p | time | iters | s/iter | status |", "|---:|---:|---:|---:|---|"]
     for r in rows:
         per = r.get("time_per_iteration_s")

@@ -20,6 +20,16 @@ bool nonnegative(double v) {
 
 }  // namespace
 
+std::string_view to_string(PsdDirection direction) {
+  switch (direction) {
+    case PsdDirection::nesterov_todd:
+      return "nt";
+    case PsdDirection::hkm:
+      return "hkm";
+  }
+  return "unknown";
+}
+
 void Tolerances::validate(const char* prefix) const {
   const std::string p(prefix);
   require(positive(gap_abs), p + ".gap_abs", "must be finite and positive");
@@ -53,8 +63,15 @@ void Options::validate() const {
   require(std::isfinite(max_step_fraction) && max_step_fraction > 0.0 && max_step_fraction < 1.0,
           "options.max_step_fraction", "must be in (0, 1)");
   require(verbosity >= 0 && verbosity <= 1, "options.verbosity", "must be 0 or 1");
+  require(!std::isnan(log_delay_s) && log_delay_s >= 0.0, "options.log_delay_s",
+          "must be >= 0 (infinity: never)");
   require(!std::isnan(time_limit_s) && time_limit_s > 0.0, "options.time_limit_s",
           "must be positive (infinity for no limit)");
+  require(psd_direction != PsdDirection::hkm ||
+              (backend != BackendKind::dense && backend != BackendKind::schur),
+          "options.psd_direction",
+          "hkm needs a backend that applies H (sparse_ldl, diagonal_sum, custom or automatic), "
+          "not dense or schur");
   require(backend != BackendKind::custom || static_cast<bool>(custom_backend),
           "options.custom_backend", "must be set when options.backend is custom");
 }

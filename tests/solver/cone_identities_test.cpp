@@ -16,29 +16,6 @@ using namespace qshape::solver::testing;
 
 namespace {
 
-// A random point strictly inside the cone.
-Vector random_interior(const ConeSpec& cone, std::mt19937& rng) {
-  std::uniform_real_distribution<double> uniform(0.2, 2.0);
-  switch (cone.kind) {
-    case ConeKind::nonnegative: {
-      Vector v(cone.dim);
-      for (Index i = 0; i < cone.dim; ++i) v(i) = uniform(rng);
-      return v;
-    }
-    case ConeKind::second_order: {
-      Vector v = random_vector(cone.dim, rng);
-      v(0) = v.tail(cone.dim - 1).norm() + uniform(rng);
-      return v;
-    }
-    case ConeKind::psd: {
-      const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(
-          cone.dim, cone.dim, [&]() { return std::normal_distribution<double>()(rng); });
-      return svec(B * B.transpose() + 0.1 * Eigen::MatrixXd::Identity(cone.dim, cone.dim));
-    }
-  }
-  return Vector();
-}
-
 const std::vector<ScalingOperator> kOperators = {
     ScalingOperator::W,           ScalingOperator::W_inverse,
     ScalingOperator::W_transpose, ScalingOperator::W_inverse_transpose,

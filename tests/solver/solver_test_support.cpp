@@ -62,6 +62,38 @@ Eigen::MatrixXd random_spectrum(Index n, double lo, double hi, std::mt19937& rng
   return q * d.asDiagonal() * q.transpose();
 }
 
+Vector random_interior(const ConeSpec& cone, std::mt19937& rng) {
+  std::uniform_real_distribution<double> uniform(0.2, 2.0);
+  switch (cone.kind) {
+    case ConeKind::nonnegative: {
+      Vector v(cone.dim);
+      for (Index i = 0; i < cone.dim; ++i) v(i) = uniform(rng);
+      return v;
+    }
+    case ConeKind::second_order: {
+      Vector v = random_vector(cone.dim, rng);
+      v(0) = v.tail(cone.dim - 1).norm() + uniform(rng);
+      return v;
+    }
+    case ConeKind::psd: {
+      const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(
+          cone.dim, cone.dim, [&]() { return std::normal_distribution<double>()(rng); });
+      return svec(B * B.transpose() + 0.1 * Eigen::MatrixXd::Identity(cone.dim, cone.dim));
+    }
+  }
+  return Vector();
+}
+
+Vector random_interior(const std::vector<ConeSpec>& cones, std::mt19937& rng) {
+  Vector v(cone_offsets(cones).back());
+  Index offset = 0;
+  for (const ConeSpec& cone : cones) {
+    v.segment(offset, cone.size()) = random_interior(cone, rng);
+    offset += cone.size();
+  }
+  return v;
+}
+
 SparseMatrix sparse(const Eigen::MatrixXd& dense) {
   return dense.sparseView();
 }

@@ -27,6 +27,10 @@ Eigen::MatrixXd random_orthogonal(Index n, std::mt19937& rng);
 // Q diag(d) Q' with Q random_orthogonal and d uniform in [lo, hi].
 Eigen::MatrixXd random_spectrum(Index n, double lo, double hi, std::mt19937& rng);
 
+// A random point strictly inside one cone, or inside their product (stacked).
+Vector random_interior(const ConeSpec& cone, std::mt19937& rng);
+Vector random_interior(const std::vector<ConeSpec>& cones, std::mt19937& rng);
+
 // Smallest eigenvalue of v over the cones, computed here independently of the engine:
 // min v_i, t - ||u|| (the smaller spectral value t -+ ||u||), lambda_min of the unpacked matrix.
 double independent_margin(const std::vector<ConeSpec>& cones, const Vector& v);

@@ -50,12 +50,14 @@ struct QFilterArguments {
   std::string objective = "k";
   std::string method = "optimal";
   std::string backend = "structured";  // structured (reduced form) or generic (P form)
+  std::string direction;               // hkm, nt, or empty: QFilterDirection::automatic
   std::string export_sdpa;
   std::string export_form = "p";  // p or reduced
   std::string frequency_response;
   int points = 2000;
   int search_nk = -1;  // >= 0: on infeasibility, search the smallest feasible nk up to this
   bool json = false;
+  bool verbose = false;  // the engine's iteration log on stderr from the start
 };
 
 double notch_alpha(const QFilterArguments& args) {
@@ -143,6 +145,20 @@ filters::QFilterSolveOptions solve_options(const QFilterArguments& args) {
     throw std::invalid_argument("--backend: expected structured or generic, got '" + args.backend +
                                 "'");
   }
+  // Empty: QFilterDirection::automatic (HKM on the structured route, NT on the generic one).
+  if (args.direction == "hkm") {
+    options.direction = filters::QFilterDirection::hkm;
+  } else if (args.direction == "nt") {
+    options.direction = filters::QFilterDirection::nesterov_todd;
+  } else if (!args.direction.empty()) {
+    throw std::invalid_argument("--direction: expected hkm or nt, got '" + args.direction + "'");
+  }
+  // Progress on stderr: with --verbose from the start, else for solves that pass a second
+  // (none with --json alone, whose caller reads stdout).
+  if (args.verbose || !args.json) {
+    options.solver.verbosity = 1;
+    options.solver.log_delay_s = args.verbose ? 0.0 : 1.0;
+  }
   return options;
 }
 
@@ -220,6 +236,9 @@ nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smal
                           ? nlohmann::json(std::string(filters::to_string(d.formulation)))
                           : nlohmann::json(nullptr)},
       {"solver_backend", d.solver_backend},
+      {"psd_direction", d.method == filters::QFilterMethod::optimal
+                            ? nlohmann::json(std::string(solver::to_string(d.psd_direction)))
+                            : nlohmann::json(nullptr)},
   };
   if (filters::has_design(d.status)) {
     out["verification"] = {
@@ -265,8 +284,8 @@ void print_summary(const QFilterSpec& spec, const QFilterDesign& d, int smallest
             << ", denominator degree " << d.q.denominator().degree() << "\n";
   if (d.method == filters::QFilterMethod::optimal)
     std::cout << "solver: " << d.iterations << " iterations, " << d.solve_time_s << " s ("
-              << filters::to_string(d.formulation) << " form, " << d.solver_backend
-              << " backend)\n";
+              << filters::to_string(d.formulation) << " form, " << d.solver_backend << " backend, "
+              << solver::to_string(d.psd_direction) << " direction)\n";
   std::cout << std::setprecision(3) << "verification: " << filters::to_string(v.overall())
             << " (causality residual " << v.causality_residual << ", "
             << filters::to_string(v.lmi_certificate) << " LMI max eigenvalue "
@@ -359,6 +378,10 @@ void register_qfilter_command(CLI::App& app, CommandContext& context) {
                   "structured: reduced P-free form on the diagonal-sum backend (default); "
                   "generic: P form of (18) on the generic engine (cross-check)")
       ->check(CLI::IsMember({"structured", "generic"}));
+  cmd->add_option("--direction", args->direction,
+                  "Search direction of the PSD block: hkm (default with --backend structured) or "
+                  "nt (Nesterov-Todd; default with --backend generic)")
+      ->check(CLI::IsMember({"hkm", "nt"}));
   cmd->add_option("--export-sdpa", args->export_sdpa,
                   "Write the problem as an SDPA sparse file (.dat-s) for CSDP/SDPA");
   cmd->add_option("--export-form", args->export_form,
@@ -371,6 +394,9 @@ void register_qfilter_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--search-nk", args->search_nk,
                   "When infeasible, find the smallest feasible nk up to this value");
   cmd->add_flag("--json", args->json, "Print one JSON object");
+  cmd->add_flag("--verbose", args->verbose,
+                "The solver's iteration log on stderr (without it: only for solves longer than "
+                "about a second, and not with --json)");
   cmd->callback([args, &context]() { context.exit_code = run_qfilter(*args); });
 }
 

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/qdesign/qfilter_reduced_problem.hpp"
 
 namespace qshape::filters {
@@ -61,8 +62,12 @@ double estimated_design_bytes(const QFilterSpec& spec, const QFilterSolveOptions
   const double fir_length = reduced_fir_factors(spec).fir_length;  // validates spec
   const double n = fir_length + 1.0;  // order of the reduced form's PSD block
   const double p = static_cast<double>(spec.bounds.size());
+  // The HKM direction keeps more n x n matrices per iteration than NT (S, Z^{-1} and the
+  // factor of Z, Lz' S Lz) and a second FFT spectrum for the cross-correlation: about 70 n^2
+  // doubles measured against NT's 64 at n_k 128 and 256.
+  const bool hkm = engine_options(options).psd_direction == solver::PsdDirection::hkm;
   if (uses_diagonal_sum_route(options))
-    return kDoubleBytes * (64.0 * n * n + 12.0 * p * n + 9.0 * p * p);
+    return kDoubleBytes * ((hkm ? 76.0 : 64.0) * n * n + 12.0 * p * n + 9.0 * p * p);
   const double variables = options.formulation == QFilterFormulation::p_form
                                ? fir_length * (fir_length - 1.0) / 2.0 + fir_length + 1.0
                                : n * (n + 1.0) / 2.0;

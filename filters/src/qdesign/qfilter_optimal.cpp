@@ -59,6 +59,7 @@ QFilterDesign solve_built(const BuiltProblem& built, const solver::Options& opti
   QFilterDesign design = design_from_solution(built, qfilter_status_from_solver(r.status), r.x,
                                               r.iterations, r.solve_time_s);
   design.solver_backend = r.backend;
+  design.psd_direction = options.psd_direction;  // the cache's, when there is one
   if (!has_design(design.status) && design.status != QFilterStatus::infeasible &&
       design.status != QFilterStatus::almost_infeasible)
     design.message += ": " + r.message;
@@ -112,8 +113,41 @@ solver::BackendKind default_reduced_backend() {
   return solver::BackendKind::diagonal_sum;
 }
 
+std::string_view to_string(QFilterDirection direction) {
+  switch (direction) {
+    case QFilterDirection::automatic:
+      return "automatic";
+    case QFilterDirection::nesterov_todd:
+      return "nt";
+    case QFilterDirection::hkm:
+      return "hkm";
+  }
+  return "unknown";
+}
+
+solver::Options engine_options(const QFilterSolveOptions& options) {
+  solver::Options engine = options.solver;
+  switch (options.direction) {
+    case QFilterDirection::automatic:
+      engine.psd_direction = options.formulation == QFilterFormulation::reduced
+                                 ? solver::PsdDirection::hkm
+                                 : solver::PsdDirection::nesterov_todd;
+      break;
+    case QFilterDirection::nesterov_todd:
+      engine.psd_direction = solver::PsdDirection::nesterov_todd;
+      break;
+    case QFilterDirection::hkm:
+      engine.psd_direction = solver::PsdDirection::hkm;
+      break;
+  }
+  return engine;
+}
+
 void QFilterSolveOptions::validate() const {
-  solver.validate();
+  if (direction != QFilterDirection::automatic && direction != QFilterDirection::nesterov_todd &&
+      direction != QFilterDirection::hkm)
+    throw std::invalid_argument("options.direction: unknown value");
+  engine_options(*this).validate();
   if (formulation != QFilterFormulation::reduced && formulation != QFilterFormulation::p_form)
     throw std::invalid_argument("options.formulation: unknown value");
   if (formulation == QFilterFormulation::p_form &&
@@ -127,12 +161,13 @@ namespace {
 QFilterDesign design_optimal(const QFilterSpec& spec, const QFilterSolveOptions& options,
                              QFilterSolverCache* cache) {
   check_design_memory(spec, options);  // before the problem is built
+  const solver::Options engine = engine_options(options);
   if (options.formulation == QFilterFormulation::p_form)
-    return solve_built(build_qfilter_problem(spec), options.solver, cache);
+    return solve_built(build_qfilter_problem(spec), engine, cache);
   // With BackendKind::automatic the engine takes the diagonal-sum structure from the problem's
   // description (select_backend gives default_reduced_backend()), and keeps its one safeguard: a
   // small system whose refined structured solves lose accuracy near the end goes on with dense.
-  return solve_reduced(build_qfilter_reduced_problem(spec), options.solver, cache);
+  return solve_reduced(build_qfilter_reduced_problem(spec), engine, cache);
 }
 
 }  // namespace

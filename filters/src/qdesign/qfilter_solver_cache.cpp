@@ -20,7 +20,7 @@ solver::SolveResult QFilterSolverCache::solve(
     ++reused_;
   } else {
     solver_.reset();  // before the new one: at most one set-up in memory
-    solver::Options options = options_.solver;
+    solver::Options options = engine_options(options_);
     options.known_structure = std::move(structure);
     solver_ = std::make_unique<solver::Solver>(problem, options);
   }

@@ -35,10 +35,18 @@ BackendKind select_backend(const ConicProblem& problem,
   return BackendKind::sparse_ldl;
 }
 
+BackendKind select_backend(const ConicProblem& problem, const StructureDescription* known_structure,
+                           PsdDirection direction) {
+  const BackendKind kind = select_backend(problem, known_structure);
+  if (direction == PsdDirection::hkm && (kind == BackendKind::dense || kind == BackendKind::schur))
+    return BackendKind::sparse_ldl;
+  return kind;
+}
+
 std::unique_ptr<KktBackend> make_kkt_backend(BackendKind kind, const ConicProblem& scaled_problem,
                                              const Options& options) {
   if (kind == BackendKind::automatic)
-    kind = select_backend(scaled_problem, options.known_structure.get());
+    kind = select_backend(scaled_problem, options.known_structure.get(), options.psd_direction);
   std::unique_ptr<KktBackend> backend;
   switch (kind) {
     case BackendKind::automatic:

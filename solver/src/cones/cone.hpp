@@ -37,11 +37,14 @@ class Cone {
   // the engine's scaling applies) instead of an eigenvalue to full relative accuracy.
   virtual bool in_interior(ConstVectorRef v) const { return margin(v) > 0.0; }
 
-  // NT scaling of the interior pair (s, z): fills `block` and lambda = W z. Returns false (and
-  // leaves block unspecified) when s or z is not strictly inside the cone numerically. The PSD
-  // cone leaves R^{-1} empty for InverseFactor::omitted; the others form everything regardless.
+  // Scaling of the interior pair (s, z): fills `block` and the scaled points lambda_s = W^{-T} s
+  // and lambda_z = W z (equal for NT, the direction of every cone but the PSD cone's HKM).
+  // Returns false (and leaves block unspecified) when s or z is not strictly inside the cone
+  // numerically. The PSD cone's NT scaling leaves R^{-1} empty for InverseFactor::omitted; the
+  // others form everything regardless.
   virtual bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
-                              VectorRef lambda, InverseFactor inverse) const = 0;
+                              VectorRef lambda_s, VectorRef lambda_z,
+                              InverseFactor inverse) const = 0;
 
   virtual void jordan_product(ConstVectorRef u, ConstVectorRef v, VectorRef out) const = 0;
   // out = lambda \ v, i.e. the solution of lambda o out = v, for lambda in int K.
@@ -66,8 +69,9 @@ class Cone {
 
 std::unique_ptr<Cone> make_nonnegative_cone(Index dim);
 std::unique_ptr<Cone> make_second_order_cone(Index dim);
-std::unique_ptr<Cone> make_psd_cone(Index order);
-std::unique_ptr<Cone> make_cone(const ConeSpec& spec);
+std::unique_ptr<Cone> make_psd_cone(Index order, PsdDirection direction);
+// The PSD cones take `direction`, the others NT.
+std::unique_ptr<Cone> make_cone(const ConeSpec& spec, PsdDirection direction);
 
 // Products with the scaling of one cone (out = op(W) in), in the cone's file; ConeScaling uses
 // them, so the maths of each cone lives in one place.

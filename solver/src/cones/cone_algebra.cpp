@@ -23,18 +23,27 @@ Vector unit_element(const std::vector<ConeSpec>& cones) {
   return e;
 }
 
-ConeScaling nt_scaling(const std::vector<ConeSpec>& cones, const Vector& s, const Vector& z,
-                       Vector& lambda) {
+ConeScaling psd_direction_scaling(const std::vector<ConeSpec>& cones, PsdDirection direction,
+                                  const Vector& s, const Vector& z, Vector& lambda_s,
+                                  Vector& lambda_z) {
   require_length(cones, s, "s");
   require_length(cones, z, "z");
-  const detail::ConeSet set(cones);
+  const detail::ConeSet set(cones, direction);
   if (!(set.margin(s) > 0.0)) throw std::invalid_argument("s: not in the interior of the cone");
   if (!(set.margin(z) > 0.0)) throw std::invalid_argument("z: not in the interior of the cone");
   ConeScaling scaling(cones);
-  lambda.resize(s.size());
-  if (!set.update_scaling(s, z, scaling, lambda))
-    throw std::invalid_argument("s, z: too close to the boundary for an NT scaling");
+  lambda_s.resize(s.size());
+  lambda_z.resize(z.size());
+  if (!set.update_scaling(s, z, scaling, lambda_s, lambda_z))
+    throw std::invalid_argument(std::string("s, z: too close to the boundary for a scaling (") +
+                                std::string(to_string(direction)) + ")");
   return scaling;
+}
+
+ConeScaling nt_scaling(const std::vector<ConeSpec>& cones, const Vector& s, const Vector& z,
+                       Vector& lambda) {
+  Vector lambda_z;
+  return psd_direction_scaling(cones, PsdDirection::nesterov_todd, s, z, lambda, lambda_z);
 }
 
 Vector jordan_product(const std::vector<ConeSpec>& cones, const Vector& u, const Vector& v) {

@@ -5,12 +5,14 @@
 
 namespace qshape::solver::detail {
 
-ConeSet::ConeSet(const std::vector<ConeSpec>& specs)
+ConeSet::ConeSet(const std::vector<ConeSpec>& specs, PsdDirection psd_direction)
     : specs_(specs), offsets_(cone_offsets(specs)) {
   cones_.reserve(specs.size());
   for (const ConeSpec& spec : specs) {
-    cones_.push_back(make_cone(spec));
+    cones_.push_back(make_cone(spec, psd_direction));
     degree_ += spec.degree();
+    if (spec.kind == ConeKind::psd && psd_direction != PsdDirection::nesterov_todd)
+      nesterov_todd_only_ = false;
   }
 }
 
@@ -36,14 +38,20 @@ void ConeSet::shift_to_interior(VectorRef v) const {
 }
 
 bool ConeSet::update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling,
-                             VectorRef lambda, InverseFactor inverse) const {
+                             VectorRef lambda_s, VectorRef lambda_z, InverseFactor inverse) const {
   for (std::size_t k = 0; k < cones_.size(); ++k) {
     const Index o = offsets_[k], size = specs_[k].size();
     if (!cones_[k]->update_scaling(s.segment(o, size), z.segment(o, size), scaling.block(k),
-                                   lambda.segment(o, size), inverse))
+                                   lambda_s.segment(o, size), lambda_z.segment(o, size), inverse))
       return false;
   }
   return true;
+}
+
+bool ConeSet::update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling,
+                             VectorRef lambda, InverseFactor inverse) const {
+  Vector lambda_z(lambda.size());
+  return update_scaling(s, z, scaling, lambda, lambda_z, inverse);
 }
 
 void ConeSet::jordan_product(ConstVectorRef u, ConstVectorRef v, VectorRef out) const {

@@ -9,7 +9,9 @@ namespace qshape::solver::detail {
 
 class ConeSet {
  public:
-  explicit ConeSet(const std::vector<ConeSpec>& specs);
+  // The PSD cones take the search direction `psd_direction`, the others NT.
+  explicit ConeSet(const std::vector<ConeSpec>& specs,
+                   PsdDirection psd_direction = PsdDirection::nesterov_todd);
 
   const std::vector<ConeSpec>& specs() const { return specs_; }
   Index num_rows() const { return offsets_.back(); }
@@ -23,8 +25,14 @@ class ConeSet {
   double margin_if_outside(ConstVectorRef v) const;
   // Moves v into int K, as CVXOPT's starting point: v += (1 + a) e when a = -margin(v) >= 0.
   void shift_to_interior(VectorRef v) const;
-  // NT scaling of all cones; false when some (s, z) block is not interior. `inverse` says
-  // whether the PSD blocks form R^{-1} (cone_scaling.hpp).
+  // Whether every cone takes the NT direction (then W z = W^{-T} s in all of them).
+  bool nesterov_todd_only() const { return nesterov_todd_only_; }
+  // Scaling of all cones and the scaled points lambda_s = W^{-T} s, lambda_z = W z (Cone::
+  // update_scaling); false when some (s, z) block is not interior. `inverse` says whether the
+  // PSD blocks form R^{-1} (cone_scaling.hpp).
+  bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling, VectorRef lambda_s,
+                      VectorRef lambda_z, InverseFactor inverse = InverseFactor::formed) const;
+  // The same for callers that need the scaling alone, or NT's single lambda = W z = W^{-T} s.
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling, VectorRef lambda,
                       InverseFactor inverse = InverseFactor::formed) const;
   void jordan_product(ConstVectorRef u, ConstVectorRef v, VectorRef out) const;
@@ -46,6 +54,7 @@ class ConeSet {
   std::vector<std::unique_ptr<Cone>> cones_;
   std::vector<Index> offsets_;
   Index degree_ = 0;
+  bool nesterov_todd_only_ = true;
 };
 
 }  // namespace qshape::solver::detail

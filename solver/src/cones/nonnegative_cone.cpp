@@ -19,12 +19,13 @@ class NonnegativeCone final : public Cone {
 
   // W = diag(sqrt(s ./ z)), lambda = W z = sqrt(s .* z).
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
-                      VectorRef lambda,
+                      VectorRef lambda_s, VectorRef lambda_z,
                       InverseFactor /*inverse: always cheap here*/) const override {
     if (!(s.minCoeff() > 0.0) || !(z.minCoeff() > 0.0)) return false;
     NonnegativeScaling w;
     w.w = (s.array() / z.array()).sqrt().matrix();
-    lambda = (s.array() * z.array()).sqrt().matrix();
+    lambda_z = (s.array() * z.array()).sqrt().matrix();
+    lambda_s = lambda_z;
     block = std::move(w);
     return true;
   }

@@ -3,6 +3,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <variant>
 
@@ -104,7 +105,7 @@ Matrix gram_of_columns(const Matrix& b) {
 
 class PsdCone final : public Cone {
  public:
-  explicit PsdCone(Index order) : n_(order) {}
+  PsdCone(Index order, PsdDirection direction) : n_(order), direction_(direction) {}
   ConeKind kind() const override { return ConeKind::psd; }
   Index size() const override { return svec_size(n_); }
   Index degree() const override { return n_; }
@@ -131,7 +132,9 @@ class PsdCone final : public Cone {
   // when l is too spread for them to be accurate to ~1e-8 relative, the SVD of P is used.
   // R^{-1} is formed only when asked for (InverseFactor::formed).
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
-                      VectorRef lambda, InverseFactor inverse) const override {
+                      VectorRef lambda_s, VectorRef lambda_z,
+                      InverseFactor inverse) const override {
+    if (direction_ == PsdDirection::hkm) return update_hkm_scaling(s, z, block, lambda_s, lambda_z);
     // Eigen's LLT, not dpotrf (dense/positive_definite.hpp), for the factors that enter the
     // iterates (these, kept for the step lengths, too): the endgames of SDPLIB gpp100, hinf5 and
     // hinf10 and of the weighted-Nyquist Q filter turned out sensitive to their rounding.
@@ -170,7 +173,39 @@ class PsdCone final : public Cone {
     w.V = gram_of_columns(w.R);  // R R'; V_inv stays empty (inverse_gram_of_scaling)
     w.Ls = std::move(ls);
     w.Lz = std::move(lz);
-    lambda = svec(Matrix(l.asDiagonal()));
+    lambda_z = svec(Matrix(l.asDiagonal()));
+    lambda_s = lambda_z;
+    block = std::move(w);
+    return true;
+  }
+
+  // HKM: with Z = Lz Lz', R = Lz^{-T} makes W z = svec(R'ZR) = e and W^{-T} s = svec(Lz' S Lz);
+  // H(U) = (S U V + V U S) / 2 with V = R R' = Z^{-1} (cone_scaling.hpp). Two Cholesky
+  // factorisations and a triangular inverse: no eigenproblem. S's factor is the interior test
+  // and is kept for the step lengths.
+  bool update_hkm_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
+                          VectorRef lambda_s, VectorRef lambda_z) const {
+    Matrix S = smat(s, n_);
+    Eigen::LLT<Matrix> chol_s(S);
+    Eigen::LLT<Matrix> chol_z(smat(z, n_));
+    if (chol_s.info() != Eigen::Success || chol_z.info() != Eigen::Success) return false;
+    PsdScaling w;
+    w.direction = PsdDirection::hkm;
+    w.Lz = chol_z.matrixL();
+    Matrix lz_inv = Matrix::Identity(n_, n_);
+    w.Lz.triangularView<Eigen::Lower>().solveInPlace(lz_inv);
+    if (!lz_inv.allFinite()) return false;
+    w.R = lz_inv.transpose();
+    w.R_inv = w.Lz.transpose();
+    w.V.noalias() = lz_inv.transpose() * lz_inv;  // Z^{-1}
+    w.V = w.V.selfadjointView<Eigen::Lower>();
+    // Lz' S Lz by two triangular products, made exactly symmetric.
+    Matrix s_lz = S * w.Lz.triangularView<Eigen::Lower>();
+    Matrix scaled = w.Lz.transpose().triangularView<Eigen::Upper>() * s_lz;
+    lambda_s = svec(Matrix(0.5 * (scaled + scaled.transpose())));
+    lambda_z = svec(Matrix::Identity(n_, n_));
+    w.Ls = chol_s.matrixL();
+    w.S = std::move(S);
     block = std::move(w);
     return true;
   }
@@ -185,6 +220,16 @@ class PsdCone final : public Cone {
         out(k) = d(j);
         k += n_ - j;
       }
+      return;
+    }
+    // One factor diagonal (HKM's lambda_z = e): (U D + D U)_ij / 2 = U_ij (d_i + d_j) / 2.
+    const bool u_diagonal = is_diagonal_svec(u, n_);
+    if (u_diagonal || is_diagonal_svec(v, n_)) {
+      const Vector d = diagonal_of_svec(u_diagonal ? u : v, n_);
+      Matrix other = smat(u_diagonal ? v : u, n_);
+      for (Index j = 0; j < n_; ++j)
+        for (Index i = 0; i < n_; ++i) other(i, j) *= 0.5 * (d(i) + d(j));
+      out = svec(other);
       return;
     }
     const Matrix U = smat(u, n_);
@@ -321,6 +366,7 @@ class PsdCone final : public Cone {
   }
 
   Index n_;
+  PsdDirection direction_;
 };
 
 // R^{-1}, which an update for InverseFactor::omitted leaves empty: applying an inverse operator
@@ -352,24 +398,45 @@ Matrix congruence_of(const PsdScaling& w, ScalingOperator op) {
 
 }  // namespace
 
+// HKM's H^{-1} would be a Lyapunov solve, which no backend for that direction applies.
+void require_nesterov_todd(const PsdScaling& w, const char* what) {
+  if (w.direction != PsdDirection::nesterov_todd)
+    throw std::logic_error(std::string("PSD scaling: ") + what +
+                           " is not formed for the HKM direction");
+}
+
 Eigen::MatrixXd inverse_gram_of_scaling(const PsdScaling& w) {
+  require_nesterov_todd(w, "H^{-1}");
   return w.V_inv.size() > 0 ? w.V_inv : gram_of_columns(Matrix(inverse_factor(w).transpose()));
 }
 
-std::unique_ptr<Cone> make_psd_cone(Index order) {
-  return std::make_unique<PsdCone>(order);
+std::unique_ptr<Cone> make_psd_cone(Index order, PsdDirection direction) {
+  return std::make_unique<PsdCone>(order, direction);
 }
 
 void apply_scaling(const PsdScaling& w, ScalingOperator op, ConstVectorRef in, VectorRef out) {
   const Index n = w.R.rows();
+  if (op == ScalingOperator::H_inverse) require_nesterov_todd(w, "H^{-1}");
+  if (w.direction == PsdDirection::hkm && op == ScalingOperator::H) {
+    Matrix su(n, n);
+    su.noalias() = w.S * smat(in, n);
+    Matrix h(n, n);
+    h.noalias() = su * w.V;  // S U V; H(U) is its symmetric part
+    out = svec(Matrix(0.5 * (h + h.transpose())));
+    return;
+  }
   const Matrix b = congruence_of(w, op);
   out = svec(Matrix(b * smat(in, n) * b.transpose()));
 }
 
-// Entry ((i,j), (k,l)) of X -> B X B' in svec coordinates (i >= j, k >= l):
-//   sc_ij sc_kl (B_ik B_jl + B_il B_jk) / 2,  sc = sqrt(2) off the diagonal, 1 on it.
+// Entry ((i,j), (k,l)) of X -> (A X B' + B X A') / 2 in svec coordinates (i >= j, k >= l):
+//   sc_ij sc_kl (A_ik B_jl + A_il B_jk + B_ik A_jl + B_il A_jk) / 4,  sc = sqrt(2) off the
+// diagonal, 1 on it; a congruence X -> B X B' is A = B. HKM's H is A = S, B = V (symmetric).
 Eigen::MatrixXd dense_scaling(const PsdScaling& w, ScalingOperator op) {
-  const Matrix B = congruence_of(w, op);
+  if (op == ScalingOperator::H_inverse) require_nesterov_todd(w, "H^{-1}");
+  const bool hkm_h = w.direction == PsdDirection::hkm && op == ScalingOperator::H;
+  const Matrix B = hkm_h ? w.V : congruence_of(w, op);
+  const Matrix& A = hkm_h ? w.S : B;
   const Index n = B.rows();
   const Index size = svec_size(n);
   std::vector<Index> row_of(size), col_of(size);
@@ -387,7 +454,10 @@ Eigen::MatrixXd dense_scaling(const PsdScaling& w, ScalingOperator op) {
     for (Index p = 0; p < size; ++p) {
       const Index i = row_of[p], j = col_of[p];
       const double sp = i == j ? 1.0 : M_SQRT2;
-      out(p, q) = 0.5 * sp * sq * (B(i, kk) * B(j, ll) + B(i, ll) * B(j, kk));
+      out(p, q) = hkm_h ? 0.25 * sp * sq *
+                              (A(i, kk) * B(j, ll) + A(i, ll) * B(j, kk) + B(i, kk) * A(j, ll) +
+                               B(i, ll) * A(j, kk))
+                        : 0.5 * sp * sq * (B(i, kk) * B(j, ll) + B(i, ll) * B(j, kk));
     }
   }
   return out;

@@ -32,7 +32,7 @@ class SecondOrderCone final : public Cone {
   //   gamma = sqrt((1 + z_bar's_bar) / 2),  w_bar = (s_bar + J z_bar) / (2 gamma),
   //   eta = (s'Js / z'Jz)^{1/4};  then W z = W^{-1} s = lambda.
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
-                      VectorRef lambda,
+                      VectorRef lambda_s, VectorRef lambda_z,
                       InverseFactor /*inverse: always cheap here*/) const override {
     if (!(margin(s) > 0.0) || !(margin(z) > 0.0)) return false;
     const double s_det = j_norm_squared(s);
@@ -47,7 +47,8 @@ class SecondOrderCone final : public Cone {
     w.w_bar = (s_bar + jz_bar) / (2.0 * gamma);
     // Restore w_bar'J w_bar = 1 exactly: w0 = sqrt(1 + ||w1||^2).
     w.w_bar(0) = std::sqrt(1.0 + w.w_bar.tail(dim_ - 1).squaredNorm());
-    apply_scaling(w, ScalingOperator::W, z, lambda);
+    apply_scaling(w, ScalingOperator::W, z, lambda_z);
+    lambda_s = lambda_z;
     block = std::move(w);
     return true;
   }

@@ -7,7 +7,12 @@
 //
 // with s, z in K and tau, kappa >= 0. Skew symmetry gives s'z + tau kappa = 0 at every solution:
 // tau > 0 gives an optimal pair (x, y, z, s) / tau, kappa > 0 a certificate of infeasibility.
-// Each iteration takes a Mehrotra predictor-corrector step with Nesterov-Todd scaling.
+// Each iteration takes a Mehrotra predictor-corrector step with Nesterov-Todd scaling, or in the
+// PSD blocks the HKM direction (psd_direction.hpp). With the scaled points ls = W^{-T} s and
+// lz = W z (ls = lz = lambda for NT; lz = e, ls = Lz' S Lz for HKM) the complementarity row is
+//     lz o (W^{-T} ds) + ls o (W dz) = ds_rhs,   ls o lz the scaled complementarity,
+// so ds = W'(lz \ ds_rhs) - H dz with H = W'(lz \ (ls o (W .))): U -> V U V for NT and
+// U -> (S U Z^{-1} + Z^{-1} U S) / 2 for HKM (cone_scaling.hpp).
 #include "engine/homogeneous_ipm.hpp"
 
 #include <algorithm>
@@ -80,7 +85,7 @@ Metrics HomogeneousIpm::evaluate_unscaled() const {
 }
 
 bool HomogeneousIpm::update_scaling() {
-  return cones_.update_scaling(it_.s, it_.z, scaling_, lambda_, kkt_->inverse_factor());
+  return cones_.update_scaling(it_.s, it_.z, scaling_, lambda_, lambda_z_, kkt_->inverse_factor());
 }
 
 bool HomogeneousIpm::factor() {
@@ -100,11 +105,11 @@ void HomogeneousIpm::solve_constant_column() {
   }
 }
 
-// W'(lambda \ ds_rhs): the complementarity target as it enters the Newton equations.
+// W'(lz \ ds_rhs): the complementarity target as it enters the Newton equations.
 Vector HomogeneousIpm::complementarity_term(const Vector& ds_rhs) const {
   const Index m = scaled_.num_cone_rows();
   Vector lambda_div(m), w_lambda_div(m);
-  cones_.jordan_division(lambda_, ds_rhs, lambda_div);
+  cones_.jordan_division(lambda_z_, ds_rhs, lambda_div);
   scaling_.apply(ScalingOperator::W_transpose, lambda_div, w_lambda_div);
   return w_lambda_div;
 }
@@ -165,15 +170,24 @@ void HomogeneousIpm::solve_direction(double eta, const Vector& w_lambda_div, dou
 }
 
 // W dz and W^{-T} ds of the predictor (its step length and Mehrotra's second-order term).
-// Its complementarity row lambda o (W dz + W^{-T} ds) = -lambda o lambda gives
-// W^{-T} ds = -lambda - W dz (Jordan division by lambda is unique), which saves one product
-// with the scaling per iteration; the two differ by the KKT solve's residual only, which these
-// heuristics do not feel.
+// Its complementarity row lz o (W^{-T} ds) + ls o (W dz) = -ls o lz gives
+// W^{-T} ds = lz \ (-ls o lz - ls o W dz), for NT -lambda - W dz (Jordan division by lambda is
+// unique), which saves one product with the scaling per iteration; the two differ by the KKT
+// solve's residual only, which these heuristics do not feel.
 void HomogeneousIpm::scale_direction(Direction& d) const {
   const Index m = scaled_.num_cone_rows();
   d.dz_scaled.resize(m);
   scaling_.apply(ScalingOperator::W, d.dz, d.dz_scaled);
-  d.ds_scaled = -lambda_ - d.dz_scaled;
+  if (cones_.nesterov_todd_only()) {
+    d.ds_scaled = -lambda_ - d.dz_scaled;
+    return;
+  }
+  Vector target(m), product(m);
+  cones_.jordan_product(lambda_, lambda_z_, target);
+  cones_.jordan_product(lambda_, d.dz_scaled, product);
+  target += product;
+  d.ds_scaled.resize(m);
+  cones_.jordan_division(lambda_z_, -target, d.ds_scaled);
 }
 
 // The step to the boundary of s, z in K and tau, kappa >= 0: per cone a verified lower bound at
@@ -185,12 +199,13 @@ double HomogeneousIpm::max_step(const Direction& d) const {
                   cones_.max_step_lower_bound(it_.z, d.dz, scaling_, ScalingSide::z)));
 }
 
-// The same from the scaled directions (scale_direction): s + alpha ds in K <=> lambda + alpha
-// W^{-T} ds in K, as W^{-T} maps K onto K, and lambda is diagonal in the PSD blocks, so no
-// Cholesky factor is needed. Used for the predictor, whose step only sets sigma.
+// The same from the scaled directions (scale_direction): s + alpha ds in K <=> ls + alpha
+// W^{-T} ds in K, as W^{-T} maps K onto K (and z likewise with lz and W); for NT lambda is
+// diagonal in the PSD blocks, for HKM lz = e, so no Cholesky factor is needed there. Used for
+// the predictor, whose step only sets sigma.
 double HomogeneousIpm::max_step_scaled(const Direction& d) const {
   return limit_by_tau_kappa(d, std::min(cones_.max_step_lower_bound(lambda_, d.ds_scaled),
-                                        cones_.max_step_lower_bound(lambda_, d.dz_scaled)));
+                                        cones_.max_step_lower_bound(lambda_z_, d.dz_scaled)));
 }
 
 // min(alpha, the largest step keeping tau, kappa >= 0).
@@ -220,12 +235,12 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
   }
   solve_constant_column();
 
-  // 3. Predictor (affine scaling) direction: targets lambda o lambda -> 0, tau kappa -> 0.
-  // Its complementarity term W'(lambda \ (-lambda o lambda)) = -W'lambda is -s (NT: W'lambda =
-  // W'W z = s), so no product with W' is needed.
+  // 3. Predictor (affine scaling) direction: targets ls o lz -> 0, tau kappa -> 0.
+  // Its complementarity term W'(lz \ (-ls o lz)) = -W'ls is -s (W'W^{-T} s = s), so no
+  // product with W' is needed.
   const Index m = scaled_.num_cone_rows();
   Vector lambda_sq(m);
-  cones_.jordan_product(lambda_, lambda_, lambda_sq);
+  cones_.jordan_product(lambda_, lambda_z_, lambda_sq);
   Direction affine;
   solve_direction(1.0, -it_.s, -it_.tau * it_.kappa, DirectionParts::without_x, affine);
   scale_direction(affine);
@@ -253,8 +268,9 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
 // KKT system of order <= kFallbackMaxOrder.
 bool HomogeneousIpm::switch_to_dense_backend(int iteration) {
   const Index order = scaled_.num_variables() + scaled_.num_equalities() + scaled_.num_cone_rows();
+  // The dense backend applies W^{-T}, which the HKM direction does not have (settings.hpp).
   if (options_.backend != BackendKind::automatic || !backend_switch_.empty() ||
-      backend_->name() == "dense" || order > kFallbackMaxOrder)
+      backend_->name() == "dense" || order > kFallbackMaxOrder || !cones_.nesterov_todd_only())
     return false;
   std::unique_ptr<KktBackend> dense = make_dense_backend(options_);
   dense->analyze(scaled_);
@@ -264,9 +280,10 @@ bool HomogeneousIpm::switch_to_dense_backend(int iteration) {
     ConeScaling scaling = scaling_;
     Vector lambda = lambda_;
     if (!cones_.update_scaling(it_.s, it_.z, scaling, lambda, dense->inverse_factor()))
-      return false;
+      return false;  // NT only (above): lambda_z_ = lambda_ stays
     scaling_ = std::move(scaling);
     lambda_ = std::move(lambda);
+    lambda_z_ = lambda_;
   }
   backend_switch_ = fmt::format(
       "KKT solves switched from {} to dense at iteration {} (refined "
@@ -311,7 +328,6 @@ void HomogeneousIpm::record(int iteration, const Metrics& m, double mu) {
 }
 
 SolveResult HomogeneousIpm::run() {
-  if (options_.verbosity > 0) log_header();
   Metrics metrics;
   const bool started = initial_point();
   const bool scaled = started && update_scaling();
@@ -346,13 +362,13 @@ SolveResult HomogeneousIpm::run() {
     }
     if (const auto status = classify(metrics, options_.tolerances)) {
       if (*status != SolverStatus::optimal || confirm_optimal(metrics)) {
-        if (options_.verbosity > 0) log_iteration(history_.back());
+        if (logging()) log_iteration(history_.back());
         return finish(*status, "tolerances met", iteration, metrics);
       }
     }
     std::string message;
     if (const auto status = stop_request(iteration, message)) {
-      if (options_.verbosity > 0) log_iteration(history_.back());
+      if (logging()) log_iteration(history_.back());
       return finish(*status, message, iteration, metrics);
     }
 
@@ -409,7 +425,7 @@ SolveResult HomogeneousIpm::run() {
     if (!inside)
       return finish(SolverStatus::numerical_error, "iterate left the cone", iteration + 1, metrics);
     r.step = taken;
-    if (options_.verbosity > 0) log_iteration(r);
+    if (logging()) log_iteration(r);
 
     // 8. Stagnation: several steps in a row too short to make progress.
     small_steps = taken < 1e-8 ? small_steps + 1 : 0;

@@ -23,6 +23,14 @@ void HomogeneousIpm::log_header() const {
       "pobj", "dobj", "gap", "pres", "dres", "k/t", "mu", "step", "sigma", "reg", "ref", "kkt_res");
 }
 
+bool HomogeneousIpm::logging() {
+  if (log_started_) return true;
+  if (options_.verbosity == 0 || seconds_since(start_) < options_.log_delay_s) return false;
+  log_started_ = true;
+  log_header();
+  return true;
+}
+
 void HomogeneousIpm::log_iteration(const IterationRecord& r) const {
   log() << fmt::format(
       "{:>4} {:>14.7e} {:>14.7e} {:>9.2e} {:>9.2e} {:>9.2e} {:>9.2e} {:>9.2e} {:>9.2e} {:>6.3f} "
@@ -155,7 +163,7 @@ SolveResult HomogeneousIpm::finish(SolverStatus status, const std::string& messa
   SolveTimings& t = result.timings;
   t.other_s = std::max(0.0, result.solve_time_s - t.setup_s - t.residuals_s - t.factor_s -
                                 t.kkt_solve_s - t.step_length_s - t.scaling_s - t.finish_s);
-  if (options_.verbosity > 0) log() << result.full_report() << '\n';
+  if (logging()) log() << result.full_report() << '\n';
   return result;
 }
 

@@ -49,9 +49,10 @@ class HomogeneousIpm {
         start_(start),
         equilibration_(prepared.equilibration),
         scaled_(prepared.scaled),
-        cones_(scaled_.cones),
+        cones_(scaled_.cones, options.psd_direction),
         scaling_(scaled_.cones),
         lambda_(scaled_.num_cone_rows()),
+        lambda_z_(scaled_.num_cone_rows()),
         backend_(prepared.backend.get()) {
     kkt_.emplace(scaled_, *backend_, options_);
   }
@@ -78,6 +79,8 @@ class HomogeneousIpm {
   bool switch_to_dense_backend(int iteration);
   std::optional<SolverStatus> stop_request(int iteration, std::string& message) const;
   void record(int iteration, const Metrics& m, double mu);
+  // Whether to log now: verbosity 1 and log_delay_s passed (the header is printed once, then).
+  bool logging();
   void log_header() const;
   void log_iteration(const IterationRecord& r) const;
   PolishContext polish_context() const;
@@ -94,7 +97,8 @@ class HomogeneousIpm {
   const ConicProblem& scaled_;
   ConeSet cones_;
   ConeScaling scaling_;
-  Vector lambda_;        // W z = W^{-T} s
+  Vector lambda_;        // W^{-T} s (= W z for NT)
+  Vector lambda_z_;      // W z (e in the PSD blocks of the HKM direction)
   KktBackend* backend_;  // the prepared backend, or fallback_ after a switch to dense
   std::unique_ptr<KktBackend> fallback_;
   std::optional<KktSolver> kkt_;
@@ -113,6 +117,7 @@ class HomogeneousIpm {
   std::optional<PolishedPoint> polished_;
   std::string backend_switch_;  // why the KKT solves moved to the dense backend, if they did
   SolveTimings timings_;
+  bool log_started_ = false;
 };
 
 }  // namespace qshape::solver::detail

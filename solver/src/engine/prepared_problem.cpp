@@ -5,7 +5,7 @@ namespace {
 
 BackendKind resolve_kind(const ConicProblem& problem, const Options& options) {
   return options.backend == BackendKind::automatic
-             ? select_backend(problem, options.known_structure.get())
+             ? select_backend(problem, options.known_structure.get(), options.psd_direction)
              : options.backend;
 }
 

@@ -103,15 +103,44 @@ Autocorrelation2d::~Autocorrelation2d() {
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   fftw_free(real_);
   fftw_free(complex_);
+  fftw_free(second_complex_);
 }
 
-void Autocorrelation2d::compute(const Eigen::Ref<const Eigen::MatrixXd>& v) {
+void Autocorrelation2d::transform(const Eigen::Ref<const Eigen::MatrixXd>& v, void* spectrum) {
   const std::size_t real_count = static_cast<std::size_t>(rows_ * cols_);
   std::fill(real_, real_ + real_count, 0.0);
   for (Index i = 0; i < size_; ++i)
     for (Index j = 0; j < size_; ++j) real_[static_cast<std::size_t>(i * cols_ + j)] = v(i, j);
+  fftw_execute_dft_r2c(static_cast<fftw_plan>(forward_), real_,
+                       static_cast<fftw_complex*>(spectrum));
+}
+
+void Autocorrelation2d::compute(const Eigen::Ref<const Eigen::MatrixXd>& a,
+                                const Eigen::Ref<const Eigen::MatrixXd>& b) {
+  if (second_complex_ == nullptr) {
+    const std::size_t complex_count = static_cast<std::size_t>(rows_ * (cols_ / 2 + 1));
+    const std::lock_guard<std::mutex> lock(fftw_planner_mutex());  // as the constructor
+    second_complex_ = fftw_alloc_complex(complex_count);
+    if (second_complex_ == nullptr) throw std::bad_alloc();
+  }
+  transform(a, complex_);
+  transform(b, second_complex_);
   auto* spectrum = static_cast<fftw_complex*>(complex_);
-  fftw_execute_dft_r2c(static_cast<fftw_plan>(forward_), real_, spectrum);
+  const auto* other = static_cast<const fftw_complex*>(second_complex_);
+  // conj(F_a) F_b: the transform of the cross-correlation.
+  const std::size_t complex_count = static_cast<std::size_t>(rows_ * (cols_ / 2 + 1));
+  for (std::size_t k = 0; k < complex_count; ++k) {
+    const double re = spectrum[k][0] * other[k][0] + spectrum[k][1] * other[k][1];
+    const double im = spectrum[k][0] * other[k][1] - spectrum[k][1] * other[k][0];
+    spectrum[k][0] = re;
+    spectrum[k][1] = im;
+  }
+  fftw_execute_dft_c2r(static_cast<fftw_plan>(inverse_), spectrum, real_);
+}
+
+void Autocorrelation2d::compute(const Eigen::Ref<const Eigen::MatrixXd>& v) {
+  transform(v, complex_);
+  auto* spectrum = static_cast<fftw_complex*>(complex_);
   // |F|^2: the transform of the autocorrelation (Wiener-Khinchin).
   const std::size_t complex_count = static_cast<std::size_t>(rows_ * (cols_ / 2 + 1));
   for (std::size_t k = 0; k < complex_count; ++k) {

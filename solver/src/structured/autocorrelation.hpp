@@ -1,5 +1,6 @@
 #pragma once
-// 2-D autocorrelation of a real matrix by FFT (FFTW), for the diagonal-sum Gram block:
+// 2-D autocorrelation of a real matrix (or cross-correlation of two) by FFT (FFTW), for the
+// diagonal-sum Gram block:
 //   R(a, b) = sum_{j,q} V(j, q) V(j + a, q + b),   |a|, |b| <= L - 1,
 // from one zero-padded real-to-complex transform, |.|^2 and the inverse transform:
 // O(L^2 log L) instead of the O(L^4) sum. FFTW's planner is not thread-safe, so plans are made
@@ -20,6 +21,10 @@ class Autocorrelation2d {
 
   // Computes R of the L x L matrix v; then lag(a, b) reads R(a, b), |a|, |b| < L.
   void compute(const Eigen::Ref<const Eigen::MatrixXd>& v);
+  // The cross-correlation C(a, b) = sum_{j,q} A(j, q) B(j + a, q + b) of two L x L matrices,
+  // IFFT(conj(FFT(A)) .* FFT(B)) (one more forward transform); then lag(a, b) reads C(a, b).
+  void compute(const Eigen::Ref<const Eigen::MatrixXd>& a,
+               const Eigen::Ref<const Eigen::MatrixXd>& b);
   double lag(Index a, Index b) const {
     const Index i = a >= 0 ? a : a + rows_;
     const Index j = b >= 0 ? b : b + cols_;
@@ -27,12 +32,16 @@ class Autocorrelation2d {
   }
 
  private:
+  // Zero-padded r2c transform of v into `spectrum` (through real_).
+  void transform(const Eigen::Ref<const Eigen::MatrixXd>& v, void* spectrum);
+
   Index size_;
   Index rows_, cols_;  // padded transform size (>= 2L - 1 each)
   double normalisation_;
-  double* real_ = nullptr;   // rows_ x cols_, row-major (FFTW's order)
-  void* complex_ = nullptr;  // rows_ x (cols_ / 2 + 1) fftw_complex
-  void* forward_ = nullptr;  // fftw_plan, owned by the process-wide cache
+  double* real_ = nullptr;          // rows_ x cols_, row-major (FFTW's order)
+  void* complex_ = nullptr;         // rows_ x (cols_ / 2 + 1) fftw_complex
+  void* second_complex_ = nullptr;  // the same for B of a cross-correlation (made on first use)
+  void* forward_ = nullptr;         // fftw_plan, owned by the process-wide cache
   void* inverse_ = nullptr;
 };
 

@@ -54,6 +54,11 @@ FactorStatus DiagonalSumBackend::factor(const ConeScaling& scaling, const Regula
   } else {
     v_.noalias() = w.R * w.R.transpose();
   }
+  if (w.direction == PsdDirection::hkm) {
+    s_ = w.S;  // H(U) = (S U V + V U S) / 2, V = Z^{-1}
+  } else {
+    s_.resize(0, 0);  // H(U) = V U V
+  }
   remembered_rx_.resize(0);
   // The reduced matrices are positive definite without regularisation (A has full row rank and
   // H > 0), so the first attempt solves K0 exactly and the engine's refinement has nothing left
@@ -94,7 +99,7 @@ bool DiagonalSumBackend::factor_with(const ConeScaling& scaling, double dd,
   const DiagonalSumRows& rows = *rows_;
   const Index L = rows.leading;
   const Index border = L + 1;  // [E_cc, F_0 .. F_{L-1}]
-  const Eigen::MatrixXd& gamma = gram_->compute(v_);
+  const Eigen::MatrixXd& gamma = hkm() ? gram_->compute(s_, v_) : gram_->compute(v_);
 
   // M_DD = C_D Gamma C_D' and Kd = C_D Gamma[:, border] (both through Gamma C_D').
   const Eigen::MatrixXd gamma_cd = gamma * rows.equality.transpose();
@@ -199,10 +204,36 @@ Eigen::VectorXd DiagonalSumBackend::cone_rows_adjoint_solve(const Eigen::VectorX
   return low_rank_r_.transpose() * inner_factor_.solve(t.head(rank));
 }
 
+Eigen::MatrixXd DiagonalSumBackend::apply_h(const Eigen::MatrixXd& u) const {
+  if (!hkm()) return symmetric_congruence(v_, u);
+  Eigen::MatrixXd su(u.rows(), u.cols());
+  su.noalias() = s_ * u;
+  Eigen::MatrixXd suv(u.rows(), u.cols());
+  suv.noalias() = su * v_;
+  return 0.5 * (suv + suv.transpose());
+}
+
+double DiagonalSumBackend::h_entry(const Eigen::MatrixXd& u, Index i, Index j) const {
+  if (!hkm()) return v_.col(i).dot(u * v_.col(j));
+  return 0.5 * (s_.col(i).dot(u * v_.col(j)) + v_.col(i).dot(u * s_.col(j)));
+}
+
 Eigen::MatrixXd DiagonalSumBackend::rx_congruence(const Vector& rx_scaled,
                                                   const Eigen::MatrixXd& rx_matrix) {
   const Index n = v_.rows();
-  // Each entry pair (i, j) of R adds R_ij (v_i v_j' + v_j v_i') (v_i = V e_i).
+  // Each entry pair (i, j) of R adds R_ij H(e_i e_j' + e_j e_i'): R_ij (v_i v_j' + v_j v_i')
+  // (v_i = V e_i) for NT, R_ij (s_i v_j' + v_j s_i' + s_j v_i' + v_i s_j') / 2 for HKM.
+  if (has_few_entries(rx_scaled, n) && hkm()) {
+    Eigen::MatrixXd half = Eigen::MatrixXd::Zero(n, n);  // sum of R_ij s_i v_j' (+ s_j v_i')
+    for (Index j = 0; j < n; ++j)
+      for (Index i = j; i < n; ++i) {
+        const double r = rx_matrix(i, j);
+        if (r == 0.0) continue;
+        half.noalias() += (i == j ? 0.5 * r : r) * s_.col(i) * v_.col(j).transpose();
+        if (i != j) half.noalias() += r * s_.col(j) * v_.col(i).transpose();
+      }
+    return half + half.transpose();
+  }
   if (has_few_entries(rx_scaled, n)) {
     Eigen::MatrixXd result = Eigen::MatrixXd::Zero(n, n);
     for (Index j = 0; j < n; ++j)
@@ -218,7 +249,7 @@ Eigen::MatrixXd DiagonalSumBackend::rx_congruence(const Vector& rx_scaled,
       }
     return result;
   }
-  // rx~ = alpha * remembered rx~ to rounding: V R V is alpha times the remembered product.
+  // rx~ = alpha * remembered rx~ to rounding: H_X R is alpha times the remembered product.
   if (remembered_rx_.size() == rx_scaled.size()) {
     Index k = 0;
     const double largest = remembered_rx_.cwiseAbs().maxCoeff(&k);
@@ -235,8 +266,8 @@ Eigen::MatrixXd DiagonalSumBackend::rx_congruence(const Vector& rx_scaled,
   // orders of magnitude smaller, and must not displace it.
   if (remembered_rx_.size() != 0 &&
       rx_scaled.lpNorm<Eigen::Infinity>() <= remembered_rx_.lpNorm<Eigen::Infinity>())
-    return symmetric_congruence(v_, rx_matrix);
-  remembered_congruence_ = symmetric_congruence(v_, rx_matrix);
+    return apply_h(rx_matrix);
+  remembered_congruence_ = apply_h(rx_matrix);
   remembered_rx_ = rx_scaled;
   return remembered_congruence_;
 }
@@ -292,7 +323,7 @@ void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector&
 // dx = -(rz_X + H_X dz_X) ./ d, from the PSD rows G dx - H dz = rz with G = -diag(d) there.
 Vector DiagonalSumBackend::x_of_psd_rows(const Eigen::MatrixXd& rz_x,
                                          const Eigen::MatrixXd& dz_x) const {
-  const Eigen::MatrixXd u = -(rz_x + symmetric_congruence(v_, dz_x));
+  const Eigen::MatrixXd u = -(rz_x + apply_h(dz_x));
   return svec(u).cwiseQuotient(rows_->column_scale);
 }
 
@@ -313,7 +344,7 @@ bool DiagonalSumBackend::solve_without_x(const Vector& rx, const Vector& ry, con
   const Index L = rows.leading;
   if (c.size() != column_scale.size() || !has_few_entries(c, n)) return false;
   const DualPart part = solve_dual_part(rx, ry, rz, dy, dz);
-  // U = -(rz_X + V dz_X V) = (V rx~ V - rz_X) - V B~'w V, and the coordinates of V B V for
+  // U = -(rz_X + H_X dz_X) = (H_X rx~ - rz_X) - H_X B~'w, and the coordinates of H_X B for
   // B = basis_combination(w~) are Gamma w~ (diagonal_sum_gram.hpp).
   const Vector u_coordinates = part.rhs_coordinates - gram_->matrix() * part.dual_coordinates;
   products.a_dx = rows.equality * u_coordinates;
@@ -325,7 +356,7 @@ bool DiagonalSumBackend::solve_without_x(const Vector& rx, const Vector& ry, con
   for (Index j = 0; j < n; ++j)
     for (Index i = j; i < n; ++i, ++k) {
       if (c(k) == 0.0) continue;
-      const double u = -(part.rz_x(i, j) + v_.col(i).dot(part.dz_x * v_.col(j)));
+      const double u = -(part.rz_x(i, j) + h_entry(part.dz_x, i, j));
       products.c_dx += c(k) * (i == j ? u : M_SQRT2 * u) / column_scale(k);
     }
   return true;

@@ -3,7 +3,8 @@
 // qshape/solver/diagonal_sum_structure.hpp, in O(L^3) per factorisation (L = order of the
 // leading block) instead of the O(L^6) of a generic dense Schur complement.
 //
-// Eliminating dx and the PSD block's dz from K0 (G_X = -diag(d), H_X(U) = V U V) leaves the
+// Eliminating dx and the PSD block's dz from K0 (G_X = -diag(d), H_X(U) = V U V for NT, or
+// (S U V + V U S) / 2 with V = Z^{-1} for HKM, cone_scaling.hpp) leaves the
 // system in w = (dy, dz_E) (E: the rows of the other cones)
 //     (B~ H_X B~' + blockdiag(dd I, H_E + dd I)) w = B~ (H_X rx~ - rz_X) - (ry, rz_E),
 // with B~ = [A; G_E] diag(d)^{-1}; B~ H_X B~' = C Gamma C' for the rows' basis coordinates C and
@@ -23,7 +24,7 @@
 // Then S = M_DD + dd I - U' Z^{-1} U (U = A_E Kd') is factored by a dense Cholesky.
 // Then dz_X = B~'w - rx~,  dx = -(rz_X + H_X dz_X) ./ d.
 // The PSD rows are solved exactly (no regularisation); the engine refines against K0.
-// Each solve costs two congruences V U V (four GEMMs of order L + 1). The first, H_X rx~, is
+// Each solve costs two products H_X(U) (four GEMMs of order L + 1). The first, H_X rx~, is
 // cheap for the engine's usual right sides (rx_congruence): the constant column's rx = -c has a
 // few entries (a sum of rank-one terms), and the corrector's rx is the predictor's times
 // 1 - sigma (the same product, rescaled). solve_without_x, the predictor's, skips the second.
@@ -54,14 +55,15 @@ class DiagonalSumBackend final : public KktBackend {
   Index rows_satisfied_by_construction() const override {
     return rows_ ? rows_->column_scale.size() : 0;
   }
-  // V = R R' (the Gram block and every congruence) and the H of the other cones only.
+  // V = R R' (and HKM's S: the Gram block and every product with H_X) and the H of the other
+  // cones only.
   InverseFactor inverse_factor() const override { return InverseFactor::omitted; }
-  // Without dx = -(rz_X + V dz_X V) ./ d, one congruence fewer: [A; G_E] dx = C coords(U) with
-  // coords(U) = coords(V rx~ V - rz_X) - Gamma w~ (w~ the coordinates of B~'w), and c'dx entry by
-  // entry (two products with V each), so c must have few entries.
+  // Without dx = -(rz_X + H_X dz_X) ./ d, one congruence fewer: [A; G_E] dx = C coords(U) with
+  // coords(U) = coords(H_X rx~ - rz_X) - Gamma w~ (w~ the coordinates of B~'w), and c'dx entry by
+  // entry (h_entry, O(n^2) each), so c must have few entries.
   bool solve_without_x(const Vector& rx, const Vector& ry, const Vector& rz, const Vector& c,
                        PrimalProducts& products, Vector& dy, Vector& dz) override;
-  // dx = -(rz_X + V dz_X V) ./ d: the PSD rows hold all of x.
+  // dx = -(rz_X + H_X dz_X) ./ d: the PSD rows hold all of x.
   PrimalRecovery primal_recovery() const override { return PrimalRecovery::from_exact_rows; }
   bool x_from_exact_rows(const Vector& rz, const Vector& dz, Vector& dx) const override;
 
@@ -73,7 +75,12 @@ class DiagonalSumBackend final : public KktBackend {
   ConeBlockMethod cone_block_method() const { return method_; }
 
  private:
-  // dx = -(rz_X + V dz_X V) ./ d (one congruence).
+  bool hkm() const { return s_.size() > 0; }
+  // H_X(U): V U V, or (S U V + V U S) / 2 for HKM.
+  Eigen::MatrixXd apply_h(const Eigen::MatrixXd& u) const;
+  // H_X(U)_ij alone: v_i' U v_j, or (s_i' U v_j + v_i' U s_j) / 2 (O(n^2)).
+  double h_entry(const Eigen::MatrixXd& u, Index i, Index j) const;
+  // dx = -(rz_X + H_X dz_X) ./ d (one product).
   Vector x_of_psd_rows(const Eigen::MatrixXd& rz_x, const Eigen::MatrixXd& dz_x) const;
   // False when a Cholesky factorisation fails or the Schur complement's smallest pivot L_ii^2
   // is below pivot_threshold (Regularization::threshold: solves with it lose all accuracy).
@@ -84,14 +91,14 @@ class DiagonalSumBackend final : public KktBackend {
   Eigen::VectorXd cone_block_solve(const Eigen::VectorXd& x) const;
   Eigen::VectorXd cone_rows_adjoint_solve(const Eigen::VectorXd& x) const;
   Eigen::VectorXd low_rank_coordinates(const Eigen::VectorXd& x) const;  // Q' Ld^{-1} x
-  // V R V for R = smat(rx~): by rank-one terms when R has few entries, as a multiple of the
+  // H_X R for R = smat(rx~): by rank-one terms when R has few entries, as a multiple of the
   // remembered product when rx~ is a multiple of its right side, else by GEMMs (remembered when
   // rx~ is the largest yet at this factorisation).
   Eigen::MatrixXd rx_congruence(const Vector& rx_scaled, const Eigen::MatrixXd& rx_matrix);
   // The part of both solves before dx: dy, dz, and what dx or its products are made of.
   struct DualPart {
     Eigen::MatrixXd rz_x, dz_x;  // rz_X, dz_X = B~'w - rx~ (as matrices)
-    Vector rhs_coordinates;      // coords(V rx~ V - rz_X)
+    Vector rhs_coordinates;      // coords(H_X rx~ - rz_X)
     Vector dual_coordinates;     // coords w~ of B~'w: B~'w = basis_combination(w~)
   };
   DualPart solve_dual_part(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dy,
@@ -99,8 +106,9 @@ class DiagonalSumBackend final : public KktBackend {
 
   std::optional<DiagonalSumRows> rows_;
   std::optional<DiagonalSumGram> gram_;
-  Eigen::MatrixXd v_;  // NT scaling point of the PSD block
-  // The V R V of the largest rx~ formed by GEMMs at this factorisation, and that rx~ (empty:
+  Eigen::MatrixXd v_;  // NT scaling point of the PSD block, or Z^{-1} for HKM
+  Eigen::MatrixXd s_;  // HKM: the PSD block's S; empty for NT
+  // The H_X R of the largest rx~ formed by GEMMs at this factorisation, and that rx~ (empty:
   // none yet).
   Vector remembered_rx_;
   Eigen::MatrixXd remembered_congruence_;

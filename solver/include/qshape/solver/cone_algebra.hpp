@@ -18,6 +18,12 @@ Vector unit_element(const std::vector<ConeSpec>& cones);
 ConeScaling nt_scaling(const std::vector<ConeSpec>& cones, const Vector& s, const Vector& z,
                        Vector& lambda);
 
+// The scaling of `direction` (NT, or HKM in the PSD blocks and NT elsewhere) and the scaled
+// points lambda_s = W^{-T} s, lambda_z = W z; nt_scaling's errors.
+ConeScaling psd_direction_scaling(const std::vector<ConeSpec>& cones, PsdDirection direction,
+                                  const Vector& s, const Vector& z, Vector& lambda_s,
+                                  Vector& lambda_z);
+
 Vector jordan_product(const std::vector<ConeSpec>& cones, const Vector& u, const Vector& v);
 // The solution x of lambda o x = v, for lambda in int K.
 Vector jordan_division(const std::vector<ConeSpec>& cones, const Vector& lambda, const Vector& v);

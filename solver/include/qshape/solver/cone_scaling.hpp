@@ -3,6 +3,7 @@
 //
 // Convention (as CVXOPT): W is the NT scaling with
 //     W z = W^{-T} s = lambda        (lambda: the scaled point),
+// except in the PSD blocks of the HKM direction, where W z = e and W^{-T} s differ (below);
 // and H := W'W maps z to s (H z = s), H^{-1} = W^{-1} W^{-T}. The KKT matrix of every
 // iteration has -H as its (z, z) block (see kkt_backend.hpp); eliminating dz gives
 //     dz = H^{-1} (G dx - rz),   M = G' H^{-1} G = sum_k G_k' H_k^{-1} G_k.
@@ -26,6 +27,12 @@
 //                    and R' Z R = R^{-1} S R^{-T} = diag(lambda) (lambda of this block is the
 //                    svec of a diagonal matrix). So svec(F_i)' H^{-1} svec(F_j) =
 //                    trace(F_i V_inv F_j V_inv), the SDPA/CSDP Schur complement entry.
+//   psd, HKM direction (psd_direction.hpp): R = Lz^{-T} with Z = Lz Lz', so that
+//                    W Z = R'ZR = I and W^{-T} S = R^{-1} S R^{-T} = Lz' S Lz (not diagonal);
+//                    W, W', W^{-1}, W^{-T} as above, V = R R' = Z^{-1}, and
+//                    H svec(U)      = svec((S U V + V U S) / 2)   (H Z = S still holds),
+//                    while H^{-1} (a Lyapunov solve) is not available. Then
+//                    svec(A_i)' H svec(A_j) = trace(A_i S A_j Z^{-1}), the HKM Schur entry.
 #include <cstdint>
 #include <variant>
 #include <vector>
@@ -33,6 +40,7 @@
 #include <Eigen/Core>
 
 #include "qshape/solver/problem.hpp"
+#include "qshape/solver/psd_direction.hpp"
 
 namespace qshape::solver {
 
@@ -46,6 +54,7 @@ struct SecondOrderScaling {
 };
 
 struct PsdScaling {
+  PsdDirection direction = PsdDirection::nesterov_todd;
   Eigen::MatrixXd R;  // W svec(Z) = svec(R' Z R)
   // R^{-1}; empty when the update was asked for InverseFactor::omitted (then W^{-1}, W^{-T} and
   // H^{-1} cannot be applied).
@@ -58,6 +67,9 @@ struct PsdScaling {
   // The Cholesky factors S = Ls Ls', Z = Lz Lz' (lower triangular) of the point the scaling was
   // computed at; the engine's step lengths from that point reuse them. May be empty.
   Eigen::MatrixXd Ls, Lz;
+  // HKM only: the slack S = smat(s) of H(U) = (S U V + V U S) / 2 (V = Z^{-1}); empty for NT,
+  // whose H(U) = V U V is the same formula with S = V.
+  Eigen::MatrixXd S;
 };
 
 // Whether a scaling update forms R^{-1} of its PSD blocks. Only W^{-1}, W^{-T} and H^{-1} need

@@ -129,6 +129,10 @@ class KktBackend {
 // A known structure (Options::known_structure) of kind "diagonal_sum" gives diagonal_sum directly.
 BackendKind select_backend(const ConicProblem& problem,
                            const StructureDescription* known_structure = nullptr);
+// The same for the PSD direction `direction`: hkm replaces dense and schur, which apply W^{-T}
+// or H^{-1} (not formed by HKM), by sparse_ldl.
+BackendKind select_backend(const ConicProblem& problem, const StructureDescription* known_structure,
+                           PsdDirection direction);
 
 // Builds (but does not analyze) the backend of this kind: select_backend() for automatic,
 // options.custom_backend for custom (std::invalid_argument if it is empty or returns null).

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "qshape/solver/problem.hpp"
+#include "qshape/solver/psd_direction.hpp"
 
 namespace qshape::solver {
 
@@ -70,9 +71,17 @@ struct Options {
   double refinement_stop_ratio = 5.0;  // stop when a step improves the residual less than this
 
   double max_step_fraction = 0.99;  // fraction of the step to the boundary, in (0, 1)
+  // Search direction in the PSD blocks (psd_direction.hpp). hkm needs a backend that applies H
+  // itself: sparse_ldl, diagonal_sum or custom (automatic picks among them); dense and schur
+  // apply W^{-T} or H^{-1}, which HKM does not form, and automatic's dense fallback is off.
+  PsdDirection psd_direction = PsdDirection::nesterov_todd;
 
   int verbosity = 0;                   // 0 silent, 1 one log line per iteration and a summary
   std::ostream* log_stream = nullptr;  // log destination; nullptr -> std::cerr (verbosity > 0)
+  // With verbosity 1, the log starts once the solve has run this long (>= 0, seconds): its
+  // header, the iterations from then on and the final report. A caller that wants progress on
+  // long solves only sets about 1; 0 logs from the start.
+  double log_delay_s = 0.0;
 
   double time_limit_s = std::numeric_limits<double>::infinity();  // > 0, wall clock
   // Polled once per iteration; returning true stops the solve with status interrupted. Must be

@@ -112,6 +112,8 @@ struct QFilterDesign {
   int iterations = 0;          // solver iterations (0 for closed forms)
   double solve_time_s = 0.0;   // solver wall clock (0 for closed forms)
   std::string solver_backend;  // which KKT backend, for benchmarks
+  // The engine's search direction in the PSD block (optimal method; psd_direction.hpp).
+  solver::PsdDirection psd_direction = solver::PsdDirection::nesterov_todd;
   // Optimal method: ||delta theta||_1 of the least-norm change of the free taps that restored
   // violated bounds (19) exactly after the solve (0 when none was violated). ||K||_inf moved by
   // at most this much; the solver misses a bound by ~1e-10 absolute, which matters at -100 dB.
@@ -144,6 +146,14 @@ QFilterDesign design_from_solution(const QFilterReducedProblem& built, QFilterSt
 // diagonal-sum backend (qshape/solver/diagonal_sum_structure.hpp).
 solver::BackendKind default_reduced_backend();
 
+// The engine's search direction in the PSD block of a Q-filter solve (psd_direction.hpp).
+enum class QFilterDirection {
+  automatic,      // hkm for the reduced form, nesterov_todd for the P form
+  nesterov_todd,  // NT scaling (an eigenproblem per iteration)
+  hkm,            // HKM: S and Z^{-1} only; with the P form it runs on the sparse_ldl backend
+};
+std::string_view to_string(QFilterDirection direction);
+
 struct QFilterSolveOptions {
   // Engine options (defaults of settings.hpp). solver.backend = automatic (the default) means
   // select_backend(): default_reduced_backend() for the reduced form, with the engine's switch to
@@ -152,6 +162,10 @@ struct QFilterSolveOptions {
   // (diagonal_sum applies to the reduced form only).
   solver::Options solver{};
   QFilterFormulation formulation = QFilterFormulation::reduced;
+  // Replaces solver.psd_direction (engine_options). automatic gives the reduced form HKM, which
+  // needs no eigenproblem per iteration and takes fewer iterations there, and the P form NT,
+  // which its default backends (schur, dense) need.
+  QFilterDirection direction = QFilterDirection::automatic;
   // Largest estimated peak memory of a design (qfilter_memory.hpp); 0: the machine's memory (the
   // smaller of the physical memory and the process's cgroup limit). A larger estimate is an
   // std::invalid_argument naming fir_order, before anything is allocated.
@@ -159,6 +173,9 @@ struct QFilterSolveOptions {
   // Throws std::invalid_argument naming the field ("options.<field>").
   void validate() const;
 };
+
+// options.solver with psd_direction set from options.direction and options.formulation.
+solver::Options engine_options(const QFilterSolveOptions& options);
 
 // The optimal Q filter of paper Sec. 4 for `spec`, solved by the conic engine in the chosen
 // formulation (both give the same gamma). design.solver_backend names the KKT backend.

@@ -27,7 +27,7 @@ class QFilterSolverCache {
   QFilterSolverCache& operator=(QFilterSolverCache&&) noexcept;
 
   const QFilterSolveOptions& options() const { return options_; }
-  // Solves `problem` with options().solver: by the held Solver when it has this shape, else by a
+  // Solves `problem` with engine_options(options()): by the held Solver when it has this shape, else by a
   // new one that is kept, given `structure` (the problem's description, or null) as
   // solver::Options::known_structure.
   solver::SolveResult solve(const solver::ConicProblem& problem,

@@ -1,0 +1,228 @@
+// The HKM direction of the PSD blocks (psd_direction.hpp): its scaling against the formulas of
+// cone_scaling.hpp computed here from S and an explicit inverse of Z, the diagonal-sum backend's
+// KKT solves at an HKM scaling against an LU solve of the dense K0, and whole solves (generated
+// problems with a planted optimum, SDPLIB with its published optima) against the NT direction.
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include <catch2/catch.hpp>
+
+#include "kkt_test_support.hpp"
+#include "qshape/solver/cone_algebra.hpp"
+#include "qshape/solver/io/sdpa_format.hpp"
+#include "qshape/solver/solve.hpp"
+#include "solver_test_support.hpp"
+#include "structured/diagonal_sum_gram.hpp"
+#include "test_data.hpp"
+
+using namespace qshape::solver;
+using namespace qshape::solver::testing;
+
+namespace {
+
+// svec(A)' svec(B) = trace(A B) for symmetric A, B.
+double trace_product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a.cwiseProduct(b)).sum();
+}
+
+// The diagonal-sum basis of diagonal_sum_rows.hpp for a leading block of order L (order L + 1
+// in all): T_0 = I, T_k = (P_k + P_k') / 2, E_cc = e_c e_c', F_i = (e_i e_c' + e_c e_i') / 2.
+std::vector<Eigen::MatrixXd> diagonal_sum_basis(Index L) {
+  const Index n = L + 1;
+  std::vector<Eigen::MatrixXd> basis;
+  for (Index k = 0; k < L; ++k) {
+    Eigen::MatrixXd t = Eigen::MatrixXd::Zero(n, n);
+    for (Index i = 0; i + k < L; ++i) {
+      t(i + k, i) += k == 0 ? 1.0 : 0.5;
+      if (k > 0) t(i, i + k) += 0.5;
+    }
+    basis.push_back(t);
+  }
+  Eigen::MatrixXd corner = Eigen::MatrixXd::Zero(n, n);
+  corner(L, L) = 1.0;
+  basis.push_back(corner);
+  for (Index i = 0; i < L; ++i) {
+    Eigen::MatrixXd f = Eigen::MatrixXd::Zero(n, n);
+    f(i, L) = f(L, i) = 0.5;
+    basis.push_back(f);
+  }
+  return basis;
+}
+
+SolveResult solve_with(const ConicProblem& problem, PsdDirection direction, BackendKind backend) {
+  Options options;
+  options.psd_direction = direction;
+  options.backend = backend;
+  return solve(problem, options);
+}
+
+}  // namespace
+
+TEST_CASE("HKM scaling: the maps of cone_scaling.hpp from S and Z^-1", "[solver][hkm]") {
+  std::mt19937 rng(20261221);
+  const std::vector<ConeSpec> cones{ConeSpec{ConeKind::psd, 5}, ConeSpec{ConeKind::second_order, 4},
+                                    ConeSpec{ConeKind::nonnegative, 2}, ConeSpec{ConeKind::psd, 3}};
+  for (int trial = 0; trial < 4; ++trial) {
+    const Vector s = random_interior(cones, rng), z = random_interior(cones, rng);
+    Vector ls, lz, lambda_nt;
+    const ConeScaling hkm = psd_direction_scaling(cones, PsdDirection::hkm, s, z, ls, lz);
+    const ConeScaling nt = nt_scaling(cones, s, z, lambda_nt);
+    const Index m = s.size();
+    auto apply = [&](ScalingOperator op, const Vector& v) {
+      Vector out(m);
+      hkm.apply(op, v, out);
+      return out;
+    };
+    const double scale = 1.0 + s.norm() + z.norm();
+    // W z = lz, W^{-T} s = ls, H z = s (as for NT), W'W^{-T} = I.
+    CHECK((apply(ScalingOperator::W, z) - lz).norm() < 1e-11 * scale);
+    CHECK((apply(ScalingOperator::W_inverse_transpose, s) - ls).norm() < 1e-11 * scale);
+    CHECK((apply(ScalingOperator::H, z) - s).norm() < 1e-10 * scale);
+    const Vector u = random_vector(m, rng);
+    CHECK((apply(ScalingOperator::W_transpose, apply(ScalingOperator::W_inverse_transpose, u)) - u)
+              .norm() < 1e-10 * u.norm());
+    Index offset = 0;
+    for (std::size_t k = 0; k < cones.size(); ++k) {
+      const Index size = cones[k].size();
+      const auto block = [&](const Vector& v) { return v.segment(offset, size); };
+      if (cones[k].kind != ConeKind::psd) {
+        // The other cones keep NT: lz = ls = the NT lambda.
+        CHECK((block(lz) - block(lambda_nt)).norm() < 1e-14 * scale);
+        CHECK((block(ls) - block(lambda_nt)).norm() < 1e-14 * scale);
+        offset += size;
+        continue;
+      }
+      const Index n = cones[k].dim;
+      CHECK((block(lz) - svec(Eigen::MatrixXd::Identity(n, n))).norm() < 1e-12 * scale);
+      // <A, H B> = trace(A S B Z^{-1}), with Z^{-1} by an LU inverse; the dense block agrees.
+      const Eigen::MatrixXd S = smat(block(s), n);
+      const Eigen::MatrixXd Zi = smat(block(z), n).partialPivLu().inverse();
+      const Eigen::MatrixXd H = hkm.dense_block(k, ScalingOperator::H);
+      for (int pair = 0; pair < 3; ++pair) {
+        const Eigen::MatrixXd A = smat(random_vector(size, rng), n);
+        const Eigen::MatrixXd B = smat(random_vector(size, rng), n);
+        const double expected = (A * S * B * Zi).trace();
+        CHECK(svec(A).dot(H * svec(B)) == Approx(expected).margin(1e-10 * scale * scale));
+        Vector hb(size);
+        hkm.apply_block(k, ScalingOperator::H, svec(B), hb);
+        CHECK((H * svec(B) - hb).norm() < 1e-11 * scale * scale * svec(B).norm());
+      }
+      CHECK((H - H.transpose()).norm() < 1e-12 * H.norm());
+      CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff() > 0.0);
+      Vector out(size);
+      CHECK_THROWS_AS(hkm.apply_block(k, ScalingOperator::H_inverse, block(s), out),
+                      std::logic_error);
+      static_cast<void>(nt);
+      offset += size;
+    }
+  }
+}
+
+TEST_CASE("HKM: the diagonal-sum Gram matrix equals trace(B_p S B_q Z^-1)", "[solver][hkm]") {
+  std::mt19937 rng(20261222);
+  for (Index L : {1, 2, 5, 9}) {
+    const ConeSpec cone = ConeSpec{ConeKind::psd, L + 1};
+    const Eigen::MatrixXd S = smat(random_interior(cone, rng), L + 1);
+    const Eigen::MatrixXd V = smat(random_interior(cone, rng), L + 1);
+    detail::DiagonalSumGram gram(L);
+    const Eigen::MatrixXd gamma = gram.compute(S, V);
+    const std::vector<Eigen::MatrixXd> basis = diagonal_sum_basis(L);
+    REQUIRE(gamma.rows() == static_cast<Index>(basis.size()));
+    const double scale = S.norm() * V.norm();
+    for (std::size_t p = 0; p < basis.size(); ++p)
+      for (std::size_t q = 0; q < basis.size(); ++q) {
+        CAPTURE(L, p, q);
+        const double expected = trace_product(basis[p], S * basis[q] * V);
+        CHECK(gamma(static_cast<Index>(p), static_cast<Index>(q)) ==
+              Approx(expected).margin(1e-12 * scale));
+      }
+    // With S = V it is the NT Gram matrix of the same point.
+    detail::DiagonalSumGram nt_gram(L);
+    const Eigen::MatrixXd nt = nt_gram.compute(V);
+    CHECK((gram.compute(V, V) - nt).norm() <= 1e-12 * nt.norm());
+  }
+}
+
+TEST_CASE("HKM and NT reach the planted optimum of generated problems", "[solver][hkm]") {
+  std::mt19937 rng(20261223);
+  const std::vector<ConeMix> mixes = {
+      {"psd", {ConeSpec{ConeKind::psd, 4}, ConeSpec{ConeKind::psd, 6}}, 10, 3},
+      {"psd+soc+orthant",
+       {ConeSpec{ConeKind::psd, 5}, ConeSpec{ConeKind::second_order, 4},
+        ConeSpec{ConeKind::nonnegative, 3}},
+       12,
+       2},
+      {"one large psd", {ConeSpec{ConeKind::psd, 12}}, 20, 5},
+  };
+  for (const ConeMix& mix : mixes)
+    for (int trial = 0; trial < 3; ++trial) {
+      const GeneratedProblem g = generate_problem(mix.cones, mix.n, mix.p, rng);
+      CAPTURE(mix.name, trial);
+      const SolveResult nt =
+          solve_with(g.problem, PsdDirection::nesterov_todd, BackendKind::sparse_ldl);
+      const SolveResult hkm = solve_with(g.problem, PsdDirection::hkm, BackendKind::sparse_ldl);
+      INFO(hkm.full_report());
+      REQUIRE(hkm.status == SolverStatus::optimal);
+      REQUIRE(nt.status == SolverStatus::optimal);
+      const double scale = 1.0 + std::abs(g.optimal_value);
+      CHECK(std::abs(hkm.objective_primal - g.optimal_value) <= 1e-6 * scale);
+      CHECK(std::abs(hkm.objective_primal - nt.objective_primal) <= 1e-6 * scale);
+      const Verification v = verify_solution(g.problem, hkm);
+      CHECK(v.primal_residual <= 1e-6 * scale);
+      CHECK(v.dual_residual <= 1e-6 * scale);
+      CHECK(v.s_margin >= -1e-9);
+      CHECK(v.z_margin >= -1e-9);
+    }
+}
+
+TEST_CASE("HKM needs a backend that applies H", "[solver][hkm]") {
+  Options options;
+  options.psd_direction = PsdDirection::hkm;
+  for (BackendKind kind : {BackendKind::dense, BackendKind::schur}) {
+    options.backend = kind;
+    CHECK_THROWS_WITH(options.validate(), Catch::StartsWith("options.psd_direction"));
+  }
+  options.backend = BackendKind::sparse_ldl;
+  CHECK_NOTHROW(options.validate());
+  CHECK(to_string(PsdDirection::hkm) == "hkm");
+  CHECK(to_string(PsdDirection::nesterov_todd) == "nt");
+}
+
+// SDPLIB in the SDPA convention puts X in z, so this is the dual HKM direction (psd_direction.hpp)
+// on the sparse LDL backend (automatic's choice for HKM), against the published optima.
+TEST_CASE("HKM solves SDPLIB problems to their published optima", "[solver][hkm]") {
+  struct Row {
+    const char* file;
+    double optimum;  // SDPLIB's published value (primal objective, SDPA convention)
+    double tolerance;
+  };
+  // control1 ends almost_optimal under HKM (the best iterate 2e-5 from the optimum after a
+  // stall), NT optimal: its row has the reduced tolerance, and the gap is reported.
+  const std::vector<Row> rows = {{"sdplib/control1.dat-s", 1.778463e+01, 5e-5},
+                                 {"sdplib/hinf1.dat-s", 2.0326e+00, 2.5e-5},
+                                 {"sdplib/truss1.dat-s", -8.999996e+00, 2e-6},
+                                 {"sdplib/theta1.dat-s", 2.300000e+01, 2e-6}};
+  for (const Row& row : rows) {
+    QSHAPE_REQUIRE_SHARED(path, row.file);
+    const io::ProblemFile file = io::read_sdpa_file(path);
+    Options options;
+    options.psd_direction = PsdDirection::hkm;
+    const SolveResult hkm = solve(file.problem, options);
+    const SolveResult nt = solve(file.problem, Options{});
+    CAPTURE(row.file);
+    INFO(hkm.full_report());
+    CHECK(hkm.backend == "sparse_ldl");
+    CHECK((hkm.status == SolverStatus::optimal || hkm.status == SolverStatus::almost_optimal));
+    CHECK(hkm.objective_primal == Approx(row.optimum).epsilon(row.tolerance));
+    CHECK(hkm.objective_primal == Approx(nt.objective_primal).epsilon(row.tolerance));
+    std::printf("hkm %-24s %3d iterations (nt %3d), objective %.9g\n", row.file, hkm.iterations,
+                nt.iterations, hkm.objective_primal);
+  }
+}
