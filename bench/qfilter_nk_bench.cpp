@@ -220,9 +220,10 @@ void bench_optimal(benchmark::State& state, OptimalMethod method, qf::QFilterSpe
   if (!run.dual && nk <= options.max_nk_verify) {
     const double verify_start = thread_cpu_seconds();
     const qf::QFilterDesign design =
-        run.reduced
-            ? qf::design_from_solution(*run.reduced, status, r.x, r.iterations, r.solve_time_s)
-            : qf::design_from_solution(*run.p_form, status, r.x, r.iterations, r.solve_time_s);
+        run.reduced ? qf::design_from_solution(*run.reduced, status, r.x, r.iterations,
+                                               r.solve_time_s, qf::VerificationLevel::full)
+                    : qf::design_from_solution(*run.p_form, status, r.x, r.iterations,
+                                               r.solve_time_s, qf::VerificationLevel::full);
     state.counters["verify_s"] = thread_cpu_seconds() - verify_start;
     state.counters["lmi_rel"] = design.verification.lmi_max_eigenvalue / design.gamma;
     add_verification(state, design);

@@ -146,6 +146,7 @@ TEST_CASE("qfilter bad input: exit code 2 and a message naming the flag", "[cli]
       {paper({"--nk", "8", "--constraints", csv.string()}),
        "--constraints " + csv.string() + ":3"},  // above Nyquist, named FILE:LINE
       {paper({"--nk", "8", "--backend", "fast"}), "--backend"},
+      {paper({"--nk", "8", "--verify", "fast"}), "--verify"},
       {paper({"--nk", "8", "--export-sdpa", "x.dat-s", "--export-form", "dual"}), "--export-form"},
       {{"--fs", "26400", "--f0", "20000", "--bw", "400", "--m", "2", "--nk", "8"}, "--f0"},
       // About 4.7 TiB: refused before anything is allocated (else std::bad_alloc or the OOM
@@ -166,6 +167,30 @@ TEST_CASE("qfilter bad input: exit code 2 and a message naming the flag", "[cli]
   CHECK(run.exit_code == 2);
   CHECK_THAT(run.err, Catch::Contains(inf_csv.string() + ":3: db: 'inf' is not a finite number"));
   std::filesystem::remove(inf_csv);
+}
+
+TEST_CASE("qfilter --verify auto and full: same outcomes, brackets holding the level-set norms",
+          "[cli][qfilter]") {
+  // nk 64: auto takes the fast route (kFastVerificationFirOrder).
+  const CliRun full = run_qfilter(paper({"--nk", "64", "--json", "--verify", "full"}));
+  const CliRun fast = run_qfilter(paper({"--nk", "64", "--json"}));
+  INFO(full.err << fast.err);
+  REQUIRE(full.exit_code == 0);
+  REQUIRE(fast.exit_code == 0);
+  const nlohmann::json f = nlohmann::json::parse(full.out);
+  const nlohmann::json a = nlohmann::json::parse(fast.out);
+  CHECK(f["verification"]["level"] == "full");
+  CHECK(a["verification"]["level"] == "fast");
+  for (const char* check : {"overall", "hinf_k_check", "objective_check", "constraints_check",
+                            "causality_check", "lmi_check"})
+    CHECK(f["verification"][check] == a["verification"][check]);
+  CHECK(a["verification"]["overall"] == "passed");
+  CHECK(a["verification"]["lmi_max_eigenvalue"].is_null());
+  CHECK(a["verification"]["hinf_sensitivity_factor_upper"].is_null());  // no certificate of it
+  const double level_set = f["hinf_k"].get<double>();
+  CHECK(a["hinf_k"].get<double>() <= f["verification"]["hinf_k_upper"].get<double>());
+  CHECK(level_set <= a["verification"]["hinf_k_upper"].get<double>());
+  CHECK(a["hinf_k"].get<double>() == Approx(level_set).epsilon(1e-9));
 }
 
 TEST_CASE("qfilter --backend generic and structured agree", "[cli][qfilter]") {

@@ -52,6 +52,7 @@ struct QFilterArguments {
   std::string backend = "structured";  // structured (reduced form) or generic (P form)
   std::string export_sdpa;
   std::string export_form = "p";  // p or reduced
+  std::string verify = "auto";    // auto or full (VerificationLevel)
   std::string frequency_response;
   int points = 2000;
   int search_nk = -1;  // >= 0: on infeasibility, search the smallest feasible nk up to this
@@ -143,6 +144,13 @@ filters::QFilterSolveOptions solve_options(const QFilterArguments& args) {
     throw std::invalid_argument("--backend: expected structured or generic, got '" + args.backend +
                                 "'");
   }
+  if (args.verify == "auto") {
+    options.verification = filters::VerificationLevel::automatic;
+  } else if (args.verify == "full") {
+    options.verification = filters::VerificationLevel::full;
+  } else {
+    throw std::invalid_argument("--verify: expected auto or full, got '" + args.verify + "'");
+  }
   return options;
 }
 
@@ -224,6 +232,9 @@ nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smal
   if (filters::has_design(d.status)) {
     out["verification"] = {
         {"overall", std::string(filters::to_string(v.overall()))},
+        {"level", std::string(filters::to_string(v.level))},
+        {"hinf_k_upper", json_number(v.hinf_k_upper)},
+        {"hinf_sensitivity_factor_upper", json_number(v.hinf_sensitivity_factor_upper)},
         {"hinf_k_relative_error", json_number(v.hinf_k_relative_error)},
         {"hinf_k_check", std::string(filters::to_string(v.hinf_k_check))},
         {"objective_check", std::string(filters::to_string(v.objective_check))},
@@ -267,10 +278,14 @@ void print_summary(const QFilterSpec& spec, const QFilterDesign& d, int smallest
     std::cout << "solver: " << d.iterations << " iterations, " << d.solve_time_s << " s ("
               << filters::to_string(d.formulation) << " form, " << d.solver_backend
               << " backend)\n";
-  std::cout << std::setprecision(3) << "verification: " << filters::to_string(v.overall())
-            << " (causality residual " << v.causality_residual << ", "
-            << filters::to_string(v.lmi_certificate) << " LMI max eigenvalue "
-            << v.lmi_max_eigenvalue << ")\n";
+  std::cout << std::setprecision(3) << "verification: " << filters::to_string(v.overall()) << " ("
+            << filters::to_string(v.level) << ", causality residual " << v.causality_residual
+            << ", " << filters::to_string(v.lmi_certificate) << " LMI ";
+  if (v.level == filters::VerificationLevel::fast)
+    std::cout << "max eigenvalue < 1e-7 gamma by Cholesky: " << filters::to_string(v.lmi_check)
+              << ")\n";
+  else
+    std::cout << "max eigenvalue " << v.lmi_max_eigenvalue << ")\n";
 }
 
 // hz, |Q| in dB, |1 - z^-m Q| in dB on a linear grid from 0 to fs/2.
@@ -370,6 +385,12 @@ void register_qfilter_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--points", args->points, "Points of --frequency-response (default 2000)");
   cmd->add_option("--search-nk", args->search_nk,
                   "When infeasible, find the smallest feasible nk up to this value");
+  cmd->add_option("--verify", args->verify,
+                  "auto: level-set norms and LMI eigenvalues for small nk, FFT-grid lower bounds "
+                  "and one Cholesky test of the certificate from nk " +
+                      std::to_string(filters::kFastVerificationFirOrder) +
+                      " (default); full: the level-set and eigenvalue route at every nk")
+      ->check(CLI::IsMember({"auto", "full"}));
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->callback([args, &context]() { context.exit_code = run_qfilter(*args); });
 }

@@ -47,7 +47,7 @@ Feasibility feasibility(const QFilterSpec& spec, int fir_order, const QFilterSol
 // that BackendKind::automatic need not detect it again.
 template <class BuiltProblem>
 QFilterDesign solve_built(const BuiltProblem& built, const solver::Options& options,
-                          QFilterSolverCache* cache = nullptr) {
+                          VerificationLevel verification, QFilterSolverCache* cache = nullptr) {
   std::shared_ptr<const solver::StructureDescription> structure;
   if constexpr (requires { built.structure; }) structure = built.structure;
   const solver::SolveResult r = [&] {
@@ -57,7 +57,7 @@ QFilterDesign solve_built(const BuiltProblem& built, const solver::Options& opti
     return solver::solve(built.problem, with_structure);
   }();
   QFilterDesign design = design_from_solution(built, qfilter_status_from_solver(r.status), r.x,
-                                              r.iterations, r.solve_time_s);
+                                              r.iterations, r.solve_time_s, verification);
   design.solver_backend = r.backend;
   if (!has_design(design.status) && design.status != QFilterStatus::infeasible &&
       design.status != QFilterStatus::almost_infeasible)
@@ -82,8 +82,8 @@ constexpr int kMaxTightenings = 2;
 
 // The retries are one-off cold solves (other tolerances than the cache's Solver).
 QFilterDesign solve_reduced(const QFilterReducedProblem& built, const solver::Options& options,
-                            QFilterSolverCache* cache = nullptr) {
-  QFilterDesign design = solve_built(built, options, cache);
+                            VerificationLevel verification, QFilterSolverCache* cache = nullptr) {
+  QFilterDesign design = solve_built(built, options, verification, cache);
   solver::Options tightened = options;
   double earlier_time_s = 0.0;
   int earlier_iterations = 0;
@@ -94,7 +94,7 @@ QFilterDesign solve_reduced(const QFilterReducedProblem& built, const solver::Op
     t.gap_abs /= 10.0;
     t.gap_rel /= 10.0;
     t.feasibility /= 10.0;
-    QFilterDesign retry = solve_built(built, tightened);
+    QFilterDesign retry = solve_built(built, tightened, verification);
     if (retry.status != QFilterStatus::optimal || objective_missed(retry)) continue;
     retry.message += fmt::format(
         "; solved again with tolerances {:.0e} (at {:.0e} the achieved objective missed gamma "
@@ -120,6 +120,9 @@ void QFilterSolveOptions::validate() const {
       solver.backend == solver::BackendKind::diagonal_sum)
     throw std::invalid_argument(
         "options.solver.backend: diagonal_sum applies to the reduced formulation only");
+  if (verification != VerificationLevel::automatic && verification != VerificationLevel::full &&
+      verification != VerificationLevel::fast)
+    throw std::invalid_argument("options.verification: unknown value");
 }
 
 namespace {
@@ -128,11 +131,12 @@ QFilterDesign design_optimal(const QFilterSpec& spec, const QFilterSolveOptions&
                              QFilterSolverCache* cache) {
   check_design_memory(spec, options);  // before the problem is built
   if (options.formulation == QFilterFormulation::p_form)
-    return solve_built(build_qfilter_problem(spec), options.solver, cache);
+    return solve_built(build_qfilter_problem(spec), options.solver, options.verification, cache);
   // With BackendKind::automatic the engine takes the diagonal-sum structure from the problem's
   // description (select_backend gives default_reduced_backend()), and keeps its one safeguard: a
   // small system whose refined structured solves lose accuracy near the end goes on with dense.
-  return solve_reduced(build_qfilter_reduced_problem(spec), options.solver, cache);
+  return solve_reduced(build_qfilter_reduced_problem(spec), options.solver, options.verification,
+                       cache);
 }
 
 }  // namespace

@@ -3,15 +3,18 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include "qdesign/magnitude_touchup.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/systems/norms.hpp"
+#include "systems/grid_peak.hpp"
 
 namespace qshape::filters {
 namespace {
@@ -32,14 +35,99 @@ TransferFunction sensitivity_factor(const TransferFunction& q, int delay) {
   return TransferFunction(num, q.denominator(), q.sample_time());
 }
 
-// ||h||_inf, or NaN when the level-set routine fails (its check then fails instead of the whole
-// design throwing: a verification must report, not abort).
-double hinf_norm_or_nan(const TransferFunction& h) {
+// The slack of the LMI check: max eigenvalue <= 1e-7 gamma (by the eigenvalues on the full route,
+// by one Cholesky factorisation on the fast route).
+constexpr double kLmiGammaMargin = 1e-7;
+
+// [lower, upper] holding a norm.
+struct NormBracket {
+  double lower = kNan;
+  double upper = kNan;
+};
+
+// ||h||_inf by the level-set routine, or NaN when it fails (its check then fails instead of the
+// whole design throwing: a verification must report, not abort).
+NormBracket level_set_bracket(const TransferFunction& h) {
   try {
-    return hinf_norm(h).value;
+    const HinfResult r = hinf_norm(h);
+    return {r.value, r.upper_bound};
   } catch (const std::runtime_error&) {
-    return kNan;
+    return {};
   }
+}
+
+// The refined FFT-grid peak as the lower end; the upper end is `upper` when a certificate gives
+// it, else +infinity.
+NormBracket grid_bracket(const TransferFunction& h, bool has_upper, double upper) {
+  NormBracket b;
+  try {
+    b.lower = detail::grid_peak(h).value;
+  } catch (const std::runtime_error&) {
+    return {};
+  }
+  b.upper = has_upper ? upper : std::numeric_limits<double>::infinity();
+  return b;
+}
+
+// The certificate LMI of a design as a function of the level gamma (P and the taps fixed).
+struct CertificateLmi {
+  LmiCertificate certificate = LmiCertificate::none;  // none: P has the wrong size
+  const QFilterSpec* spec = nullptr;
+  const QFilterDesign* design = nullptr;
+  std::optional<BrlRealisation> realisation;  // bounded_real_18 only
+  Eigen::MatrixXd at(double gamma) const {
+    if (certificate == LmiCertificate::reduced_fir_kyp)
+      return reduced_certificate_lmi(*spec, design->taps, gamma, design->p);
+    return brl_lmi(*realisation, design->taps, gamma, design->p);
+  }
+};
+
+// (18) for the P form and for the reduced form of k_hinf (the same P); for the reduced form of
+// the sensitivity objectives P belongs to the FIR KYP certificate of g / a
+// (qfilter_reduced_problem.hpp).
+CertificateLmi certificate_lmi(const QFilterSpec& spec, const QFilterDesign& design) {
+  CertificateLmi lmi;
+  lmi.spec = &spec;
+  lmi.design = &design;
+  if (design.formulation == QFilterFormulation::reduced &&
+      spec.objective != QFilterObjective::k_hinf) {
+    const int l = reduced_fir_factors(spec).fir_length;
+    if (design.p.rows() == l - 1 && design.p.cols() == l - 1)
+      lmi.certificate = LmiCertificate::reduced_fir_kyp;
+  } else {
+    BrlRealisation real = objective_realisation(spec);
+    if (design.p.rows() == real.states() && design.p.cols() == real.states()) {
+      lmi.certificate = LmiCertificate::bounded_real_18;
+      lmi.realisation = std::move(real);
+    }
+  }
+  return lmi;
+}
+
+double max_eigenvalue(const Eigen::MatrixXd& m) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m, Eigen::EigenvaluesOnly)
+      .eigenvalues()
+      .maxCoeff();
+}
+
+// max eig(M) < bound, shown by the Cholesky factorisation of bound I - M (it breaks down at a
+// non-positive pivot).
+bool lmi_below(const Eigen::MatrixXd& m, double bound) {
+  Eigen::MatrixXd shifted = -m;
+  shifted.diagonal().array() += bound;
+  const Eigen::LLT<Eigen::MatrixXd> llt(shifted);
+  return llt.info() == Eigen::Success;
+}
+
+// The bound on ||K||_inf that (18) gives for K's own realisation (A the shift, B = e_N: the state
+// holds u delayed by 1 .. N) when its largest eigenvalue is at most e = kLmiGammaMargin gamma.
+// With v = [x_k; u_k; y_k / gamma], v' M v = V(x_k+1) - V(x_k) - gamma u_k^2 + y_k^2 / gamma
+// (V(x) = x'Px) is <= e |v|^2; summed over a finite-support input (the shift empties x) the V
+// terms cancel and sum |x_k|^2 <= N sum u_k^2, so ||K||^2 (1 - e / gamma) / gamma <= gamma +
+// e (1 + N), which with e = 1e-7 gamma is the expression below.
+double fir_certificate_bound(double gamma, int states) {
+  const double e = kLmiGammaMargin;
+  return gamma * std::sqrt((1.0 + e * (1.0 + states)) / (1.0 - e));
 }
 
 std::string format_number(double value) {
@@ -169,6 +257,18 @@ std::string_view to_string(CheckOutcome outcome_value) {
   return "unknown";
 }
 
+std::string_view to_string(VerificationLevel level) {
+  switch (level) {
+    case VerificationLevel::automatic:
+      return "automatic";
+    case VerificationLevel::full:
+      return "full";
+    case VerificationLevel::fast:
+      return "fast";
+  }
+  return "unknown";
+}
+
 CheckOutcome QFilterVerification::overall() const {
   for (CheckOutcome c :
        {hinf_k_check, objective_check, constraints_check, causality_check, lmi_check})
@@ -188,29 +288,68 @@ TransferFunction q_from_taps(const Polynomial& notch_numerator, const Polynomial
   return TransferFunction(Polynomial(kept, "q numerator"), notch_denominator, sample_time);
 }
 
-void verify_qfilter(const QFilterSpec& spec, QFilterDesign& design) {
+VerificationLevel resolved_verification_level(VerificationLevel level, const QFilterSpec& spec) {
+  if (level != VerificationLevel::automatic) return level;
+  return spec.fir_order >= kFastVerificationFirOrder ? VerificationLevel::fast
+                                                     : VerificationLevel::full;
+}
+
+void verify_qfilter(const QFilterSpec& spec, QFilterDesign& design, VerificationLevel level) {
   QFilterVerification v;
+  v.level = resolved_verification_level(level, spec);
+  const bool fast = v.level == VerificationLevel::fast;
   const bool has_taps = design.taps.size() > 0;
   const bool optimal_method = design.method == QFilterMethod::optimal;
-  // ||K||_inf by the certified level-set routine.
+  // The certificate LMI first: on the fast route it is the upper end of the objective's bracket.
+  v.lmi_max_eigenvalue = kNan;
+  if (optimal_method && has_taps && design.p.size() > 0) {
+    const CertificateLmi lmi = certificate_lmi(spec, design);
+    v.lmi_certificate = lmi.certificate;
+    if (lmi.certificate == LmiCertificate::none) {
+      v.lmi_check = CheckOutcome::failed;  // a P of the wrong size is not a certificate
+    } else if (fast) {
+      v.lmi_check = outcome(lmi_below(lmi.at(design.gamma), kLmiGammaMargin * design.gamma));
+    } else {
+      v.lmi_max_eigenvalue = max_eigenvalue(lmi.at(design.gamma));
+      v.lmi_check = outcome(v.lmi_max_eigenvalue <= kLmiGammaMargin * design.gamma);
+    }
+  }
+  // On the fast route the certificate stands in for the level-set upper bound: for k_hinf it
+  // bounds ||K||_inf (fir_certificate_bound); for the sensitivity objectives it is checked to the
+  // same tolerance but no bound is derived from it here.
+  const bool certified = fast && v.lmi_check == CheckOutcome::passed;
+  const bool k_objective = spec.objective == QFilterObjective::k_hinf;
+  const double certified_upper =
+      k_objective && v.lmi_certificate == LmiCertificate::bounded_real_18
+          ? fir_certificate_bound(design.gamma, static_cast<int>(design.p.rows()))
+          : std::numeric_limits<double>::infinity();
+  // ||K||_inf.
   if (has_taps) {
     const TransferFunction k(taps_polynomial(design.taps), Polynomial{1.0}, spec.sample_time());
-    v.hinf_k = hinf_norm_or_nan(k);
+    const NormBracket b =
+        fast ? grid_bracket(k, certified && k_objective, certified_upper) : level_set_bracket(k);
+    v.hinf_k = b.lower;
+    v.hinf_k_upper = b.upper;
     v.hinf_k_relative_error = std::abs(v.hinf_k - design.gamma) / std::abs(design.gamma);
-    if (optimal_method && spec.objective == QFilterObjective::k_hinf)
-      v.hinf_k_check = outcome(v.hinf_k_relative_error <= 1e-6);
+    if (optimal_method && k_objective)
+      v.hinf_k_check = outcome(v.hinf_k_relative_error <= 1e-6 && (!fast || certified));
   } else {
     v.hinf_k = kNan;
+    v.hinf_k_upper = kNan;
     v.hinf_k_relative_error = kNan;
   }
   // ||W (1 - z^-m Q)||_inf from Q.
   TransferFunction s = sensitivity_factor(design.q, spec.delay);
   const bool weighted = spec.objective == QFilterObjective::weighted_sensitivity_hinf;
   if (weighted && spec.weight) s = series(s, *spec.weight);
-  v.hinf_sensitivity_factor = hinf_norm_or_nan(s);
-  if (optimal_method && spec.objective != QFilterObjective::k_hinf)
+  const NormBracket sb =
+      fast ? grid_bracket(s, certified && !k_objective, certified_upper) : level_set_bracket(s);
+  v.hinf_sensitivity_factor = sb.lower;
+  v.hinf_sensitivity_factor_upper = sb.upper;
+  if (optimal_method && !k_objective)
     v.objective_check =
-        outcome(std::abs(v.hinf_sensitivity_factor - design.gamma) <= 1e-6 * design.gamma);
+        outcome(std::abs(v.hinf_sensitivity_factor - design.gamma) <= 1e-6 * design.gamma &&
+                (!fast || certified));
   // The frequency bounds, each checked by its kind from Q.
   bool all_ok = true;
   for (const FrequencyBound& bound : spec.bounds) {
@@ -232,35 +371,6 @@ void verify_qfilter(const QFilterSpec& spec, QFilterDesign& design) {
     v.causality_check = outcome(residual <= 1e-12 * scale);
   } else {
     v.causality_residual = kNan;
-  }
-  // The certificate LMI at the returned P: (18), except for the reduced form of the sensitivity
-  // objectives, whose P belongs to the FIR KYP certificate of g / a (qfilter_reduced_problem.hpp).
-  v.lmi_max_eigenvalue = kNan;
-  if (optimal_method && has_taps && design.p.size() > 0) {
-    Eigen::MatrixXd m;
-    if (design.formulation == QFilterFormulation::reduced &&
-        spec.objective != QFilterObjective::k_hinf) {
-      const int l = reduced_fir_factors(spec).fir_length;
-      if (design.p.rows() == l - 1 && design.p.cols() == l - 1) {
-        m = reduced_certificate_lmi(spec, design.taps, design.gamma, design.p);
-        v.lmi_certificate = LmiCertificate::reduced_fir_kyp;
-      }
-    } else {
-      const BrlRealisation real = objective_realisation(spec);
-      if (design.p.rows() == real.states() && design.p.cols() == real.states()) {
-        m = brl_lmi(real, design.taps, design.gamma, design.p);
-        v.lmi_certificate = LmiCertificate::bounded_real_18;
-      }
-    }
-    if (m.size() > 0) {
-      v.lmi_max_eigenvalue =
-          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m, Eigen::EigenvaluesOnly)
-              .eigenvalues()
-              .maxCoeff();
-      v.lmi_check = outcome(v.lmi_max_eigenvalue <= 1e-7 * design.gamma);
-    } else {
-      v.lmi_check = CheckOutcome::failed;  // a P of the wrong size is not a certificate
-    }
   }
   design.verification = v;
 }
@@ -289,13 +399,13 @@ QFilterDesign start_design(const QFilterSpec& spec, QFilterStatus status, int so
   return design;
 }
 
-void finish_design(const QFilterSpec& spec, QFilterDesign& design) {
+void finish_design(const QFilterSpec& spec, QFilterDesign& design, VerificationLevel level) {
   const detail::MagnitudeTouchup touchup = detail::touch_up_magnitude_bounds(spec, design.taps);
   design.taps = touchup.taps;
   design.bound_restoration_l1 = touchup.taps_change_l1;
   design.q = q_from_taps(spec.notch_numerator, spec.notch_denominator, spec.delay, design.taps,
                          spec.sample_time());
-  verify_qfilter(spec, design);
+  verify_qfilter(spec, design, level);
   design.message =
       design.status == QFilterStatus::optimal ? "optimal" : "solver met reduced tolerances";
   if (touchup.corrected_constraints > 0)
@@ -316,7 +426,7 @@ void require_size(const Eigen::VectorXd& x, solver::Index expected) {
 
 QFilterDesign design_from_solution(const QFilterConicProblem& built, QFilterStatus status,
                                    const Eigen::VectorXd& x, int solver_iterations,
-                                   double solve_time_s) {
+                                   double solve_time_s, VerificationLevel verification) {
   QFilterDesign design = start_design(built.spec, status, solver_iterations, solve_time_s);
   design.formulation = QFilterFormulation::p_form;
   if (!has_design(status)) return design;
@@ -324,13 +434,13 @@ QFilterDesign design_from_solution(const QFilterConicProblem& built, QFilterStat
   design.taps = built.taps(x);
   design.gamma = built.gamma(x);
   design.p = built.p(x);
-  finish_design(built.spec, design);
+  finish_design(built.spec, design, verification);
   return design;
 }
 
 QFilterDesign design_from_solution(const QFilterReducedProblem& built, QFilterStatus status,
                                    const Eigen::VectorXd& x, int solver_iterations,
-                                   double solve_time_s) {
+                                   double solve_time_s, VerificationLevel verification) {
   QFilterDesign design = start_design(built.spec, status, solver_iterations, solve_time_s);
   design.formulation = QFilterFormulation::reduced;
   if (!has_design(status)) return design;
@@ -338,7 +448,7 @@ QFilterDesign design_from_solution(const QFilterReducedProblem& built, QFilterSt
   design.taps = built.taps(x);
   design.gamma = built.gamma(x);
   design.p = built.p(x);
-  finish_design(built.spec, design);
+  finish_design(built.spec, design, verification);
   return design;
 }
 

@@ -9,15 +9,14 @@
 
 #include <fftw3.h>
 
+#include "signal/fftw_planner.hpp"
+
 namespace qshape::filters {
 namespace {
 
-// FFTW's planner is not thread-safe (plan execution is); every plan creation and destruction in
-// this file goes through this lock so parallel sweeps can call welch_psd concurrently.
-std::mutex& fftw_planner_mutex() {
-  static std::mutex m;
-  return m;
-}
+// Every plan creation and destruction goes through the library's planner lock, so parallel
+// sweeps can call welch_psd concurrently.
+using detail::fftw_planner_mutex;
 
 // A real-to-complex plan of length L with its own buffers, destroyed under the planner lock.
 class RealFft {

@@ -60,6 +60,26 @@ std::string_view to_string(LmiCertificate certificate);
 enum class CheckOutcome { passed, failed, not_applicable };
 std::string_view to_string(CheckOutcome outcome);
 
+// How verify_qfilter bounds the H-infinity norms and checks the certificate LMI.
+enum class VerificationLevel {
+  // full below kFastVerificationFirOrder, fast from there on (where the level-set eigenproblems
+  // of order ~nk and the LMI's eigenvalue solve dominate the verification).
+  automatic,
+  // Each norm by the certified level-set routine (hinf_norm, a bracket [value, upper_bound]) and
+  // the largest eigenvalue of the certificate LMI.
+  full,
+  // Each norm's lower bound by the peak of |H| on an FFT grid (>= 16 points per coefficient),
+  // refined by Newton steps at its largest local maxima; the certificate LMI's largest eigenvalue
+  // shown below 1e-7 gamma (the full route's criterion) by one Cholesky factorisation of
+  // 1e-7 gamma I - LMI, which for k_hinf also bounds ||K||_inf from above. No eigenvalue solve.
+  fast,
+};
+std::string_view to_string(VerificationLevel level);
+// The smallest nk that VerificationLevel::automatic verifies by the fast route.
+inline constexpr int kFastVerificationFirOrder = 48;
+// The level `level` resolves to for `spec` (full or fast).
+VerificationLevel resolved_verification_level(VerificationLevel level, const QFilterSpec& spec);
+
 // The check of one frequency bound (frequency_bound.hpp), recomputed from the designed Q.
 struct ConstraintCheck {
   std::string kind = "q";  // the bound's kind: "q" (|Q|) or "sensitivity" (|1 - z^-m Q|)
@@ -71,21 +91,40 @@ struct ConstraintCheck {
 
 // Independent checks of a design: every number recomputed from the taps / Q, not taken from the
 // solver. Each check's tolerance is given beside it.
+// Each norm is a bracket [lower, upper] that holds the true norm: the lower end is |H| attained
+// at a frequency (the reported value), the upper end is certified.
 struct QFilterVerification {
-  double hinf_k = 0.0;  // ||K||_inf by the certified level-set routine (NaN without FIR K)
+  VerificationLevel level = VerificationLevel::full;  // the route taken: full or fast
+  // ||K||_inf (NaN without FIR K): the level-set value (full) or the refined grid peak (fast).
+  double hinf_k = 0.0;
+  // Certified upper bound on ||K||_inf: the level-set routine's (full); on the fast route, when
+  // the k_hinf certificate (18) passed its Cholesky test, gamma sqrt((1 + 1e-7 (1 + N)) /
+  // (1 - 1e-7)) (N = nk states: what an eigenvalue slack of 1e-7 gamma allows, ~1.3e-5 relative
+  // at nk 256), else +infinity; NaN without FIR K.
+  double hinf_k_upper = 0.0;
   double hinf_k_relative_error = 0.0;  // |hinf_k - gamma| / gamma (NaN when not applicable)
-  CheckOutcome hinf_k_check = CheckOutcome::not_applicable;  // <= 1e-6 (optimal k_hinf only)
-  // ||W (1 - z^-m Q)||_inf (W = 1 unless weighted), the peak of the sensitivity factor.
+  // Optimal k_hinf only: hinf_k_relative_error <= 1e-6, and on the fast route also lmi_check
+  // passed (the certificate is then the bracket's upper end).
+  CheckOutcome hinf_k_check = CheckOutcome::not_applicable;
+  // ||W (1 - z^-m Q)||_inf (W = 1 unless weighted), the peak of the sensitivity factor, as a
+  // bracket [hinf_sensitivity_factor, hinf_sensitivity_factor_upper]: the level-set routine's
+  // (full), or [refined grid peak, +infinity] (fast: the sensitivity certificates are checked to
+  // their tolerance, but no norm bound is derived from them).
   double hinf_sensitivity_factor = 0.0;
-  CheckOutcome objective_check = CheckOutcome::not_applicable;  // sensitivity objectives vs gamma
+  double hinf_sensitivity_factor_upper = 0.0;
+  // Sensitivity objectives: |hinf_sensitivity_factor - gamma| <= 1e-6 gamma, and on the fast
+  // route also lmi_check passed.
+  CheckOutcome objective_check = CheckOutcome::not_applicable;
   std::vector<ConstraintCheck> constraints;
   CheckOutcome constraints_check = CheckOutcome::not_applicable;
   // max_i<m |coefficient of z^-i of A_nf - B_nf K|, and the check <= 1e-12 (scaled by max|A_nf|).
   double causality_residual = 0.0;
   CheckOutcome causality_check = CheckOutcome::not_applicable;
-  // Largest eigenvalue of the certificate LMI at the returned taps, gamma and P (NaN without P),
-  // and the check <= 1e-7 gamma. The LMI is (18) for the P form and for the reduced form of
-  // k_hinf (the same P), and reduced_certificate_lmi for the reduced sensitivity objectives.
+  // The certificate LMI at the returned taps and P: (18) for the P form and for the reduced form
+  // of k_hinf (the same P), and reduced_certificate_lmi for the reduced sensitivity objectives.
+  // The check is: largest eigenvalue at gamma <= 1e-7 gamma. full: by the eigenvalues, reported in
+  // lmi_max_eigenvalue. fast: by the Cholesky factorisation of 1e-7 gamma I - LMI(gamma), and
+  // lmi_max_eigenvalue is NaN (not computed). NaN / not_applicable without P.
   LmiCertificate lmi_certificate = LmiCertificate::none;
   double lmi_max_eigenvalue = 0.0;
   CheckOutcome lmi_check = CheckOutcome::not_applicable;
@@ -124,21 +163,25 @@ struct QFilterDesign {
 TransferFunction q_from_taps(const Polynomial& notch_numerator, const Polynomial& notch_denominator,
                              int delay, const Eigen::VectorXd& taps, double sample_time);
 
-// Fills design.verification for `spec` (the taps, Q, gamma and P of `design`).
-void verify_qfilter(const QFilterSpec& spec, QFilterDesign& design);
+// Fills design.verification for `spec` (the taps, Q, gamma and P of `design`) by `level`.
+void verify_qfilter(const QFilterSpec& spec, QFilterDesign& design,
+                    VerificationLevel level = VerificationLevel::automatic);
 
 // Turns a solution x of built.problem (from any solver) into a design: taps with (15) restored
 // exactly, gamma, P, Q, the verification. For infeasible statuses the message names the
-// constraints. solver_iterations / time are copied into the design.
+// constraints. solver_iterations / time are copied into the design; `verification` is the level
+// of verify_qfilter.
 QFilterDesign design_from_solution(const QFilterConicProblem& built, QFilterStatus status,
                                    const Eigen::VectorXd& x, int solver_iterations = 0,
-                                   double solve_time_s = 0.0);
+                                   double solve_time_s = 0.0,
+                                   VerificationLevel verification = VerificationLevel::automatic);
 
 // The same for a solution x of the reduced problem (from any solver): taps = T^+ g with (15)
 // restored exactly, gamma = x_c, P by the diagonal recursion, formulation = reduced.
 QFilterDesign design_from_solution(const QFilterReducedProblem& built, QFilterStatus status,
                                    const Eigen::VectorXd& x, int solver_iterations = 0,
-                                   double solve_time_s = 0.0);
+                                   double solve_time_s = 0.0,
+                                   VerificationLevel verification = VerificationLevel::automatic);
 
 // The KKT backend the engine's automatic selection picks for the reduced form: the structured
 // diagonal-sum backend (qshape/solver/diagonal_sum_structure.hpp).
@@ -156,6 +199,8 @@ struct QFilterSolveOptions {
   // smaller of the physical memory and the process's cgroup limit). A larger estimate is an
   // std::invalid_argument naming fir_order, before anything is allocated.
   std::size_t memory_limit_bytes = 0;
+  // How the design is verified (verify_qfilter).
+  VerificationLevel verification = VerificationLevel::automatic;
   // Throws std::invalid_argument naming the field ("options.<field>").
   void validate() const;
 };
