@@ -227,6 +227,13 @@ void bench_optimal(benchmark::State& state, OptimalMethod method, qf::QFilterSpe
     state.counters["verify_s"] = thread_cpu_seconds() - verify_start;
     state.counters["lmi_rel"] = design.verification.lmi_max_eigenvalue / design.gamma;
     add_verification(state, design);
+    // The fast route on the same design, side by side with the full one timed above.
+    qf::QFilterDesign fast = design;
+    const double fast_start = thread_cpu_seconds();
+    qf::verify_qfilter(spec, fast, qf::VerificationLevel::fast);
+    state.counters["verify_fast_s"] = thread_cpu_seconds() - fast_start;
+    state.counters["verify_routes_agree"] =
+        fast.verification.overall() == design.verification.overall() ? 1 : 0;
   }
   state.counters["gamma"] = gamma;
   state.SetLabel(std::string(qs::to_string(r.status)) + " backend=" + r.backend);
