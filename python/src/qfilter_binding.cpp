@@ -99,6 +99,9 @@ py::object number_or_none(double v) {
 py::dict verification_dict(const filters::QFilterVerification& v) {
   py::dict d;
   d["overall"] = std::string(filters::to_string(v.overall()));
+  d["level"] = std::string(filters::to_string(v.level));
+  d["hinf_k_upper"] = number_or_none(v.hinf_k_upper);
+  d["hinf_sensitivity_factor_upper"] = number_or_none(v.hinf_sensitivity_factor_upper);
   d["hinf_k_relative_error"] = number_or_none(v.hinf_k_relative_error);
   d["hinf_k_check"] = std::string(filters::to_string(v.hinf_k_check));
   d["objective_check"] = std::string(filters::to_string(v.objective_check));
