@@ -44,7 +44,8 @@ double gamma_agreement(const QFilterSpec& spec) {
 // Returns the HKM design.
 QFilterDesign compare_directions(const std::string& label, const QFilterSpec& spec,
                                  IterationTally& tally) {
-  const QFilterDesign nt = design_optimal_qfilter(spec, reduced_with(QFilterDirection::nesterov_todd));
+  const QFilterDesign nt =
+      design_optimal_qfilter(spec, reduced_with(QFilterDirection::nesterov_todd));
   const QFilterDesign hkm = design_optimal_qfilter(spec, reduced_with(QFilterDirection::hkm));
   INFO("nt: " << nt.message << "; hkm: " << hkm.message);
   CHECK(hkm.solver_backend == "diagonal_sum");

@@ -53,6 +53,7 @@ struct QFilterArguments {
   std::string direction;               // hkm, nt, or empty: QFilterDirection::automatic
   std::string export_sdpa;
   std::string export_form = "p";  // p or reduced
+  std::string verify = "auto";    // auto or full (VerificationLevel)
   std::string frequency_response;
   int points = 2000;
   int search_nk = -1;  // >= 0: on infeasibility, search the smallest feasible nk up to this
@@ -159,6 +160,13 @@ filters::QFilterSolveOptions solve_options(const QFilterArguments& args) {
     options.solver.verbosity = 1;
     options.solver.log_delay_s = args.verbose ? 0.0 : 1.0;
   }
+  if (args.verify == "auto") {
+    options.verification = filters::VerificationLevel::automatic;
+  } else if (args.verify == "full") {
+    options.verification = filters::VerificationLevel::full;
+  } else {
+    throw std::invalid_argument("--verify: expected auto or full, got '" + args.verify + "'");
+  }
   return options;
 }
 
@@ -243,6 +251,9 @@ nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smal
   if (filters::has_design(d.status)) {
     out["verification"] = {
         {"overall", std::string(filters::to_string(v.overall()))},
+        {"level", std::string(filters::to_string(v.level))},
+        {"hinf_k_upper", json_number(v.hinf_k_upper)},
+        {"hinf_sensitivity_factor_upper", json_number(v.hinf_sensitivity_factor_upper)},
         {"hinf_k_relative_error", json_number(v.hinf_k_relative_error)},
         {"hinf_k_check", std::string(filters::to_string(v.hinf_k_check))},
         {"objective_check", std::string(filters::to_string(v.objective_check))},
@@ -286,10 +297,14 @@ void print_summary(const QFilterSpec& spec, const QFilterDesign& d, int smallest
     std::cout << "solver: " << d.iterations << " iterations, " << d.solve_time_s << " s ("
               << filters::to_string(d.formulation) << " form, " << d.solver_backend << " backend, "
               << solver::to_string(d.psd_direction) << " direction)\n";
-  std::cout << std::setprecision(3) << "verification: " << filters::to_string(v.overall())
-            << " (causality residual " << v.causality_residual << ", "
-            << filters::to_string(v.lmi_certificate) << " LMI max eigenvalue "
-            << v.lmi_max_eigenvalue << ")\n";
+  std::cout << std::setprecision(3) << "verification: " << filters::to_string(v.overall()) << " ("
+            << filters::to_string(v.level) << ", causality residual " << v.causality_residual
+            << ", " << filters::to_string(v.lmi_certificate) << " LMI ";
+  if (v.level == filters::VerificationLevel::fast)
+    std::cout << "max eigenvalue < 1e-7 gamma by Cholesky: " << filters::to_string(v.lmi_check)
+              << ")\n";
+  else
+    std::cout << "max eigenvalue " << v.lmi_max_eigenvalue << ")\n";
 }
 
 // hz, |Q| in dB, |1 - z^-m Q| in dB on a linear grid from 0 to fs/2.
@@ -393,6 +408,12 @@ void register_qfilter_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--points", args->points, "Points of --frequency-response (default 2000)");
   cmd->add_option("--search-nk", args->search_nk,
                   "When infeasible, find the smallest feasible nk up to this value");
+  cmd->add_option("--verify", args->verify,
+                  "auto: level-set norms and LMI eigenvalues for small nk, FFT-grid lower bounds "
+                  "and one Cholesky test of the certificate from nk " +
+                      std::to_string(filters::kFastVerificationFirOrder) +
+                      " (default); full: the level-set and eigenvalue route at every nk")
+      ->check(CLI::IsMember({"auto", "full"}));
   cmd->add_flag("--json", args->json, "Print one JSON object");
   cmd->add_flag("--verbose", args->verbose,
                 "The solver's iteration log on stderr (without it: only for solves longer than "

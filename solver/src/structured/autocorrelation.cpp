@@ -7,15 +7,10 @@
 
 #include <fftw3.h>
 
+#include "qshape/solver/fftw_planner_lock.hpp"
+
 namespace qshape::solver::detail {
 namespace {
-
-// FFTW's planner keeps global state; every plan creation and destruction in qshape goes
-// through this lock (the solver has no other global state).
-std::mutex& fftw_planner_mutex() {
-  static std::mutex mutex;
-  return mutex;
-}
 
 // The forward and inverse plans of one transform size, made once per process: a sweep solves
 // thousands of problems of one size, and planning (even FFTW_ESTIMATE) cost about as much as an
