@@ -26,7 +26,7 @@ using filters::QFilterSpec;
 
 const char* const kDesignDoc =
     R"doc(design_qfilter(fs, f0, bw=None, alpha=None, m, nk=None, bounds=None,
-               objective="k", method="optimal", backend="structured") -> dict
+               objective="k", method="optimal", backend="structured", direction="auto") -> dict
 
 The Q filter of 1 - z^-m Q = F_nf K for the paper's notch
 F_nf = (1 - 2 cos w0 z^-1 + z^-2)/(1 - 2 alpha cos w0 z^-1 + alpha^2 z^-2), w0 = 2 pi f0/fs,
@@ -37,6 +37,8 @@ text "q:HZ:DB" or "sensitivity:HZ:DB" (|1 - z^-m Q| <= 10^(DB/20)); None gives t
 -50 dB at DC and at fs/2.  objective: "k" (min ||K||_inf, the paper) or "sensitivity"
 (min ||1 - z^-m Q||_inf).  method: "optimal" (conic engine) or "closed-form".
 backend: "structured" (reduced P-free form, the default) or "generic" (P form of (18)).
+direction: the engine's search direction in the PSD block, "auto" (HKM for "structured", NT
+for "generic"), "hkm" or "nt".
 
 Returns the fields of `qshape qfilter --json` (status, gamma, hinf_k, taps, q_num, q_den,
 constraints, verification, ...; None where the command prints null) and q, the Q filter as
@@ -161,6 +163,9 @@ py::dict design_dict(const QFilterSpec& spec, const QFilterDesign& d) {
                            ? py::object(py::str(std::string(filters::to_string(d.formulation))))
                            : py::object(py::none());
   out["solver_backend"] = d.solver_backend;
+  out["psd_direction"] = d.method == filters::QFilterMethod::optimal
+                             ? py::object(py::str(std::string(solver::to_string(d.psd_direction))))
+                             : py::object(py::none());
   out["verification"] = has ? py::object(verification_dict(v)) : py::object(py::none());
   return out;
 }
@@ -168,7 +173,7 @@ py::dict design_dict(const QFilterSpec& spec, const QFilterDesign& d) {
 py::dict design_qfilter(py::handle fs_arg, py::handle f0_arg, py::handle bw, py::handle alpha_arg,
                         py::handle m_arg, py::handle nk_arg, py::handle bounds,
                         const std::string& objective, const std::string& method,
-                        const std::string& backend) {
+                        const std::string& backend, const std::string& direction) {
   const double fs = real_number(fs_arg, "fs");
   if (!(fs > 0.0)) throw py::value_error("fs: must be > 0");
   const double f0 = real_number(f0_arg, "f0");
@@ -208,6 +213,13 @@ py::dict design_qfilter(py::handle fs_arg, py::handle f0_arg, py::handle bw, py:
   } else {
     throw py::value_error("backend: expected 'structured' or 'generic', got '" + backend + "'");
   }
+  if (direction == "hkm") {
+    options.direction = filters::QFilterDirection::hkm;
+  } else if (direction == "nt") {
+    options.direction = filters::QFilterDirection::nesterov_todd;
+  } else if (direction != "auto") {
+    throw py::value_error("direction: expected 'auto', 'hkm' or 'nt', got '" + direction + "'");
+  }
   QFilterDesign design;
   if (method == "optimal") {
     try {
@@ -230,7 +242,8 @@ void register_qfilter(py::module_& m) {
   m.def("design_qfilter", &design_qfilter, kDesignDoc, py::arg("fs"), py::arg("f0"),
         py::arg("bw") = py::none(), py::arg("alpha") = py::none(), py::kw_only(), py::arg("m"),
         py::arg("nk") = py::none(), py::arg("bounds") = py::none(), py::arg("objective") = "k",
-        py::arg("method") = "optimal", py::arg("backend") = "structured");
+        py::arg("method") = "optimal", py::arg("backend") = "structured",
+        py::arg("direction") = "auto");
 }
 
 }  // namespace qshape::python

@@ -29,6 +29,21 @@ def test_paper_configuration_matches_command_line(qshape_cli):
     assert [c["limit_db"] for c in design["constraints"]] == [-50.0, -50.0]
 
 
+def test_directions_agree_and_the_default_is_hkm(qshape_cli):
+    hkm = qshape.design_qfilter(**PAPER, nk=32)
+    nt = qshape.design_qfilter(**PAPER, nk=32, direction="nt")
+    assert hkm["psd_direction"] == "hkm" and nt["psd_direction"] == "nt"
+    assert abs(hkm["gamma"] - nt["gamma"]) <= 1e-7 * nt["gamma"]
+    cli = json.loads(subprocess.run(
+        [qshape_cli, "qfilter", "--fs", "26400", "--f0", "1000", "--bw", "400", "--m", "2",
+         "--nk", "32", "--direction", "nt", "--json"], check=True, capture_output=True,
+        text=True).stdout)
+    assert cli["psd_direction"] == "nt"
+    assert abs(cli["gamma"] - nt["gamma"]) <= 1e-12 * nt["gamma"]
+    with pytest.raises(ValueError, match="direction"):
+        qshape.design_qfilter(**PAPER, nk=32, direction="xz")
+
+
 def test_bounds_hold_by_an_independent_frequency_response():
     bounds = [(0.0, -50.0), (13200.0, -50.0), (5000.0, -20.0)]
     design = qshape.design_qfilter(**PAPER, nk=32, bounds=bounds)

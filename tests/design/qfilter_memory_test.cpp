@@ -130,11 +130,11 @@ TEST_CASE("memory guard: a design above the limit is refused naming fir_order",
   // n_k 8: 8 * 64 * 10^2 bytes = 51 kB: designed.
   const QFilterDesign small = design_optimal_qfilter(paper(8), options);
   CHECK(small.status == QFilterStatus::optimal);
-  // With the machine's own limit, n_k = 100000 (about 4.7 TiB) is refused at once: without the
+  // With the machine's own limit, n_k = 100000 (about 5.5 TiB) is refused at once: without the
   // guard the reduced problem's build would throw std::bad_alloc, or its pages the OOM killer.
   REQUIRE(design_memory_limit_bytes(QFilterSolveOptions{}) > 0.0);
   REQUIRE_THROWS_WITH(design_optimal_qfilter(paper(100000)),
-                      Catch::StartsWith("QFilterSpec.fir_order: n_k = 100000 needs about 4.7 TiB"));
+                      Catch::StartsWith("QFilterSpec.fir_order: n_k = 100000 needs about 5.5 TiB"));
   // The P form grows as n_k^4: at n_k 512 the estimate is about 518 GiB.
   REQUIRE_THROWS_WITH(
       design_optimal_qfilter(paper(512), with_formulation(QFilterFormulation::p_form)),

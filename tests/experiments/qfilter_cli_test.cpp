@@ -149,7 +149,7 @@ TEST_CASE("qfilter bad input: exit code 2 and a message naming the flag", "[cli]
       {paper({"--nk", "8", "--verify", "fast"}), "--verify"},
       {paper({"--nk", "8", "--export-sdpa", "x.dat-s", "--export-form", "dual"}), "--export-form"},
       {{"--fs", "26400", "--f0", "20000", "--bw", "400", "--m", "2", "--nk", "8"}, "--f0"},
-      // About 4.7 TiB: refused before anything is allocated (else std::bad_alloc or the OOM
+      // About 5.5 TiB: refused before anything is allocated (else std::bad_alloc or the OOM
       // killer).
       {paper({"--nk", "100000"}), "--nk: QFilterSpec.fir_order: n_k = 100000 needs about"},
   };
@@ -215,6 +215,34 @@ TEST_CASE("qfilter --backend generic and structured agree", "[cli][qfilter]") {
     CHECK(ja["verification"]["overall"] == "passed");
     CHECK(jb["verification"]["overall"] == "passed");
   }
+}
+
+TEST_CASE("qfilter --direction: HKM by default on the structured route, NT on request",
+          "[cli][qfilter]") {
+  const CliRun hkm = run_qfilter(paper({"--nk", "24", "--json"}));
+  const CliRun nt = run_qfilter(paper({"--nk", "24", "--json", "--direction", "nt"}));
+  const CliRun generic = run_qfilter(paper({"--nk", "8", "--json", "--backend", "generic"}));
+  INFO(hkm.err << nt.err << generic.err);
+  REQUIRE(hkm.exit_code == 0);
+  REQUIRE(nt.exit_code == 0);
+  REQUIRE(generic.exit_code == 0);
+  const auto jh = nlohmann::json::parse(hkm.out), jn = nlohmann::json::parse(nt.out);
+  CHECK(jh["psd_direction"] == "hkm");
+  CHECK(jn["psd_direction"] == "nt");
+  CHECK(nlohmann::json::parse(generic.out)["psd_direction"] == "nt");
+  const double gh = jh["gamma"].get<double>(), gn = jn["gamma"].get<double>();
+  CHECK(std::abs(gh - gn) <= 1e-7 * gn);
+  CHECK(jh["verification"]["overall"] == "passed");
+  // --json alone keeps stderr quiet; --verbose adds the iteration log there, stdout stays JSON.
+  CHECK(hkm.err.empty());
+  const CliRun verbose = run_qfilter(paper({"--nk", "24", "--json", "--verbose"}));
+  REQUIRE(verbose.exit_code == 0);
+  CHECK(verbose.err.find("qshape conic IPM") != std::string::npos);
+  CHECK(verbose.err.find("tolerances met") != std::string::npos);
+  CHECK(nlohmann::json::parse(verbose.out)["gamma"].get<double>() == gh);
+  const CliRun bad = run_qfilter(paper({"--nk", "24", "--direction", "xz"}));
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("--direction") != std::string::npos);
 }
 
 TEST_CASE("qfilter --export-sdpa writes the P form (+gamma) and the reduced dual (-gamma)",
@@ -328,11 +356,12 @@ TEST_CASE("a run config's sensitivity bound: met by the Q, and the design of qfi
   CHECK(sensitivity_db(free_design.q, 2, 1250.0) > -12.0 + 0.1);
   CHECK(design.gamma > free_design.gamma);
 
-  // Second route: qshape qfilter with the same bounds in the same order (DC, Nyquist, extra).
-  const CliRun run =
-      run_qfilter(paper({"--nk", "16", "--constraint", "0:-50", "--constraint", "13200:-50",
-                         "--constraint", bound, "--constraint", "11000:-50", "--constraint",
-                         "q:12000:-50", "--constraint", "12700:-50", "--json"}));
+  // Second route: qshape qfilter with the same bounds in the same order (DC, Nyquist, extra),
+  // and the case study's NT direction (q_design_step.cpp).
+  const CliRun run = run_qfilter(
+      paper({"--nk", "16", "--constraint", "0:-50", "--constraint", "13200:-50", "--constraint",
+             bound, "--constraint", "11000:-50", "--constraint", "q:12000:-50", "--constraint",
+             "12700:-50", "--direction", "nt", "--json"}));
   INFO(run.err);
   REQUIRE(run.exit_code == 0);
   const nlohmann::json j = nlohmann::json::parse(run.out);

@@ -23,7 +23,12 @@ filters::QFilterSpec bandpass_q_spec(const CaseStudyConfig& config,
 filters::QFilterDesign design_bandpass_q(const CaseStudyConfig& config,
                                          const BandpassQRequest& request) {
   const filters::QFilterSpec spec = bandpass_q_spec(config, request);
-  filters::QFilterDesign design = filters::design_optimal_qfilter(spec);
+  // NT, not the library's automatic HKM: where the bounds are inactive the optimal taps are not
+  // unique (the IEEJ case's Q1: gamma equal to 1e-9, taps 3e-3 apart between the directions),
+  // and the loop analysis of the reproduction reports was made with the NT design.
+  filters::QFilterSolveOptions options;
+  options.direction = filters::QFilterDirection::nesterov_todd;
+  filters::QFilterDesign design = filters::design_optimal_qfilter(spec, options);
   if (filters::has_design(design.status)) return design;
 
   std::ostringstream what;

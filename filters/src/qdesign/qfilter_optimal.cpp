@@ -128,11 +128,15 @@ std::string_view to_string(QFilterDirection direction) {
 solver::Options engine_options(const QFilterSolveOptions& options) {
   solver::Options engine = options.solver;
   switch (options.direction) {
-    case QFilterDirection::automatic:
-      engine.psd_direction = options.formulation == QFilterFormulation::reduced
+    case QFilterDirection::automatic: {
+      // HKM where the backend applies H itself (settings.hpp): not the dense or schur backends.
+      const bool applies_h = engine.backend != solver::BackendKind::dense &&
+                             engine.backend != solver::BackendKind::schur;
+      engine.psd_direction = options.formulation == QFilterFormulation::reduced && applies_h
                                  ? solver::PsdDirection::hkm
                                  : solver::PsdDirection::nesterov_todd;
       break;
+    }
     case QFilterDirection::nesterov_todd:
       engine.psd_direction = solver::PsdDirection::nesterov_todd;
       break;

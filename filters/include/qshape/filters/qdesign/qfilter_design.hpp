@@ -191,7 +191,8 @@ solver::BackendKind default_reduced_backend();
 
 // The engine's search direction in the PSD block of a Q-filter solve (psd_direction.hpp).
 enum class QFilterDirection {
-  automatic,      // hkm for the reduced form, nesterov_todd for the P form
+  automatic,      // hkm for the reduced form (nesterov_todd if solver.backend is dense or
+                  // schur, which apply NT only), nesterov_todd for the P form
   nesterov_todd,  // NT scaling (an eigenproblem per iteration)
   hkm,            // HKM: S and Z^{-1} only; with the P form it runs on the sparse_ldl backend
 };
