@@ -13,6 +13,7 @@
 #include <catch2/catch.hpp>
 
 #include "kkt_test_support.hpp"
+#include "qshape/solver/cone_algebra.hpp"
 #include "qshape/solver/diagonal_sum_structure.hpp"
 #include "qshape/solver/kkt_backend.hpp"
 #include "qshape/solver/solve.hpp"
@@ -230,6 +231,16 @@ Options with_backend(BackendKind kind) {
   return options;
 }
 
+// The scaling the engine would hand the backend at a random interior pair: NT-like random
+// blocks (kkt_test_support.hpp), or the HKM scaling of the PSD block (H = sym(S . Z^{-1})).
+ConeScaling scaling_for_direction(const std::vector<ConeSpec>& cones, PsdDirection direction,
+                                  std::mt19937& rng) {
+  if (direction == PsdDirection::nesterov_todd) return random_scaling(cones, rng);
+  Vector lambda_s, lambda_z;
+  return psd_direction_scaling(cones, direction, random_interior(cones, rng),
+                               random_interior(cones, rng), lambda_s, lambda_z);
+}
+
 }  // namespace
 
 TEST_CASE("diagonal_sum backend: KKT solves equal the dense K0 solve", "[solver][diagonal_sum]") {
@@ -251,106 +262,110 @@ TEST_CASE("diagonal_sum backend: KKT solves equal the dense K0 solve", "[solver]
       {{5, 2, {4, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3}, 2}, Method::low_rank},
   };
   std::mt19937 rng(20261213);
-  for (const Case& c : cases) {
-    const ConicProblem p = random_structured_problem(rng, c.problem);
-    CAPTURE(c.problem.leading, c.problem.border_rows, c.problem.second_order_dims.size());
-    REQUIRE_FALSE(diagonal_sum_mismatch(p).has_value());
-    const ConeScaling scaling = random_scaling(p.cones, rng);
-    const Eigen::MatrixXd K = dense_k0(p, scaling);
-    detail::DiagonalSumBackend backend;
-    for (int rhs = 0; rhs < 3; ++rhs) {
-      const Vector r = random_vector(K.rows(), rng);
-      const KktSolve d = run_backend(backend, p, scaling, no_regularization(), r);
-      CHECK(backend.cone_block_method() == c.method);
-      const Vector residual = K * d.stacked() - r;
-      CHECK(residual.norm() <= 1e-9 * r.norm());
-      const Vector reference = K.partialPivLu().solve(r);
-      CHECK((d.stacked() - reference).norm() <= 1e-8 * reference.norm());
+  for (const PsdDirection direction : {PsdDirection::nesterov_todd, PsdDirection::hkm})
+    for (const Case& c : cases) {
+      const ConicProblem p = random_structured_problem(rng, c.problem);
+      CAPTURE(to_string(direction), c.problem.leading, c.problem.border_rows,
+              c.problem.second_order_dims.size());
+      REQUIRE_FALSE(diagonal_sum_mismatch(p).has_value());
+      const ConeScaling scaling = scaling_for_direction(p.cones, direction, rng);
+      const Eigen::MatrixXd K = dense_k0(p, scaling);
+      detail::DiagonalSumBackend backend;
+      for (int rhs = 0; rhs < 3; ++rhs) {
+        const Vector r = random_vector(K.rows(), rng);
+        const KktSolve d = run_backend(backend, p, scaling, no_regularization(), r);
+        CHECK(backend.cone_block_method() == c.method);
+        const Vector residual = K * d.stacked() - r;
+        CHECK(residual.norm() <= 1e-9 * r.norm());
+        const Vector reference = K.partialPivLu().solve(r);
+        CHECK((d.stacked() - reference).norm() <= 1e-8 * reference.norm());
+      }
     }
-  }
 }
 
-// The right sides the engine sends (a sparse rx such as -c, a dense one, then a multiple of it,
-// which reuses the product V R V) and the predictor's solve without dx, against LU solves of the
-// dense K0: each route is checked on its own.
+// The right sides the engine sends (a sparse rx such as -c, with an off-diagonal entry, a dense
+// one, then a multiple of it, which reuses the product H_X R), at NT and HKM scalings, and the
+// predictor's solve without dx, against LU solves of the dense K0: each route is checked on its
+// own.
 TEST_CASE("diagonal_sum backend: engine-shaped right sides equal the dense K0 solve",
           "[solver][diagonal_sum]") {
   std::mt19937 rng(20261217);
-  for (const RandomCase& c :
-       std::vector<RandomCase>{{6, 1, {}, 0}, {9, 2, {3, 3}, 1}, {4, 1, {3, 3, 3, 3, 3, 3}, 2}}) {
-    const ConicProblem p = random_structured_problem(rng, c);
-    CAPTURE(c.leading, c.second_order_dims.size());
-    const ConeScaling scaling = random_scaling(p.cones, rng);
-    const Eigen::MatrixXd K = dense_k0(p, scaling);
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K);
-    const Index nx = p.num_variables(), ny = p.num_equalities(), nz = p.num_cone_rows();
-    detail::DiagonalSumBackend backend;
-    backend.analyze(p);
-    REQUIRE(backend.factor(scaling, no_regularization()) != FactorStatus::failed);
-    auto check_solve = [&](const Vector& rx, const char* what) {
-      const Vector ry = random_vector(ny, rng), rz = random_vector(nz, rng);
+  for (const PsdDirection direction : {PsdDirection::nesterov_todd, PsdDirection::hkm})
+    for (const RandomCase& c :
+         std::vector<RandomCase>{{6, 1, {}, 0}, {9, 2, {3, 3}, 1}, {4, 1, {3, 3, 3, 3, 3, 3}, 2}}) {
+      const ConicProblem p = random_structured_problem(rng, c);
+      CAPTURE(to_string(direction), c.leading, c.second_order_dims.size());
+      const ConeScaling scaling = scaling_for_direction(p.cones, direction, rng);
+      const Eigen::MatrixXd K = dense_k0(p, scaling);
+      const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K);
+      const Index nx = p.num_variables(), ny = p.num_equalities(), nz = p.num_cone_rows();
+      detail::DiagonalSumBackend backend;
+      backend.analyze(p);
+      REQUIRE(backend.factor(scaling, no_regularization()) != FactorStatus::failed);
+      auto check_solve = [&](const Vector& rx, const char* what) {
+        const Vector ry = random_vector(ny, rng), rz = random_vector(nz, rng);
+        Vector r(nx + ny + nz);
+        r << rx, ry, rz;
+        KktSolve d;
+        backend.solve(rx, ry, rz, d.dx, d.dy, d.dz);
+        const Vector reference = lu.solve(r);
+        CAPTURE(what);
+        CHECK((d.stacked() - reference).norm() <= 1e-8 * reference.norm());
+      };
+      Vector sparse_rx = Vector::Zero(nx);
+      sparse_rx(nx - 1) = 1.5;  // the corner X(L, L), where the Q-filter problem's c sits
+      sparse_rx(2) = -0.5;
+      check_solve(sparse_rx, "sparse rx");
+      const Vector dense_rx = random_vector(nx, rng);
+      check_solve(dense_rx, "dense rx");
+      check_solve(0.37 * dense_rx, "a multiple of the last dense rx");
+      check_solve(random_vector(nx, rng), "another dense rx");
+
+      // solve_without_x: (dy, dz) and, for the dx it does not form, c'dx, A dx and the rows of
+      // G dx after the PSD block.
+      const Vector rx = random_vector(nx, rng), ry = random_vector(ny, rng);
+      const Vector rz = random_vector(nz, rng);
       Vector r(nx + ny + nz);
       r << rx, ry, rz;
-      KktSolve d;
-      backend.solve(rx, ry, rz, d.dx, d.dy, d.dz);
       const Vector reference = lu.solve(r);
-      CAPTURE(what);
-      CHECK((d.stacked() - reference).norm() <= 1e-8 * reference.norm());
-    };
-    Vector sparse_rx = Vector::Zero(nx);
-    sparse_rx(nx - 1) = 1.5;  // the corner X(L, L), where the Q-filter problem's c sits
-    sparse_rx(2) = -0.5;
-    check_solve(sparse_rx, "sparse rx");
-    const Vector dense_rx = random_vector(nx, rng);
-    check_solve(dense_rx, "dense rx");
-    check_solve(0.37 * dense_rx, "a multiple of the last dense rx");
-    check_solve(random_vector(nx, rng), "another dense rx");
+      const Vector dx_reference = reference.head(nx);
+      Vector objective = Vector::Zero(nx);
+      objective(nx - 1) = 1.0;
+      objective(1) = -2.0;
+      PrimalProducts products;
+      Vector dy, dz;
+      REQUIRE(backend.solve_without_x(rx, ry, rz, objective, products, dy, dz));
+      const double scale = reference.norm();
+      CHECK((dy - reference.segment(nx, ny)).norm() <= 1e-8 * scale);
+      CHECK((dz - reference.tail(nz)).norm() <= 1e-8 * scale);
+      CHECK(std::abs(products.c_dx - objective.dot(dx_reference)) <= 1e-8 * scale);
+      CHECK((products.a_dx - p.A * dx_reference).norm() <= 1e-8 * scale);
+      const Index rest = nz - backend.rows_satisfied_by_construction();
+      const Vector g_dx = p.G * dx_reference;
+      REQUIRE(products.g_dx_rest.size() == rest);
+      CHECK((products.g_dx_rest - g_dx.tail(rest)).norm() <= 1e-8 * scale);
+      // An objective on every entry: not offered (forming dx is no dearer).
+      CHECK_FALSE(backend.solve_without_x(rx, ry, rz, Vector::Ones(nx), products, dy, dz));
 
-    // solve_without_x: (dy, dz) and, for the dx it does not form, c'dx, A dx and the rows of
-    // G dx after the PSD block.
-    const Vector rx = random_vector(nx, rng), ry = random_vector(ny, rng);
-    const Vector rz = random_vector(nz, rng);
-    Vector r(nx + ny + nz);
-    r << rx, ry, rz;
-    const Vector reference = lu.solve(r);
-    const Vector dx_reference = reference.head(nx);
-    Vector objective = Vector::Zero(nx);
-    objective(nx - 1) = 1.0;
-    objective(1) = -2.0;
-    PrimalProducts products;
-    Vector dy, dz;
-    REQUIRE(backend.solve_without_x(rx, ry, rz, objective, products, dy, dz));
-    const double scale = reference.norm();
-    CHECK((dy - reference.segment(nx, ny)).norm() <= 1e-8 * scale);
-    CHECK((dz - reference.tail(nz)).norm() <= 1e-8 * scale);
-    CHECK(std::abs(products.c_dx - objective.dot(dx_reference)) <= 1e-8 * scale);
-    CHECK((products.a_dx - p.A * dx_reference).norm() <= 1e-8 * scale);
-    const Index rest = nz - backend.rows_satisfied_by_construction();
-    const Vector g_dx = p.G * dx_reference;
-    REQUIRE(products.g_dx_rest.size() == rest);
-    CHECK((products.g_dx_rest - g_dx.tail(rest)).norm() <= 1e-8 * scale);
-    // An objective on every entry: not offered (forming dx is no dearer).
-    CHECK_FALSE(backend.solve_without_x(rx, ry, rz, Vector::Ones(nx), products, dy, dz));
-
-    // x_from_exact_rows: the dx of the solve above from its rz and dz, and, as the engine
-    // forms its combined direction, the dx of d2 + t d1 from rz2 + t rz1 and dz2 + t dz1,
-    // both against the LU solve of K0 for the combined right side.
-    REQUIRE(backend.primal_recovery() == PrimalRecovery::from_exact_rows);
-    Vector dx;
-    REQUIRE(backend.x_from_exact_rows(rz, dz, dx));
-    CHECK((dx - dx_reference).norm() <= 1e-8 * scale);
-    const Vector rx1 = random_vector(nx, rng), ry1 = random_vector(ny, rng);
-    const Vector rz1 = random_vector(nz, rng);
-    Vector dy1, dz1;
-    REQUIRE(backend.solve_without_x(rx1, ry1, rz1, objective, products, dy1, dz1));
-    const double t = -0.83;
-    Vector r_combined(nx + ny + nz);
-    r_combined << rx + t * rx1, ry + t * ry1, rz + t * rz1;
-    const Vector combined_reference = lu.solve(r_combined);
-    REQUIRE(backend.x_from_exact_rows(rz + t * rz1, dz + t * dz1, dx));
-    CHECK((dx - combined_reference.head(nx)).norm() <= 1e-8 * combined_reference.norm());
-    CHECK_FALSE(backend.x_from_exact_rows(rz.head(nx - 1), dz, dx));  // too short
-  }
+      // x_from_exact_rows: the dx of the solve above from its rz and dz, and, as the engine
+      // forms its combined direction, the dx of d2 + t d1 from rz2 + t rz1 and dz2 + t dz1,
+      // both against the LU solve of K0 for the combined right side.
+      REQUIRE(backend.primal_recovery() == PrimalRecovery::from_exact_rows);
+      Vector dx;
+      REQUIRE(backend.x_from_exact_rows(rz, dz, dx));
+      CHECK((dx - dx_reference).norm() <= 1e-8 * scale);
+      const Vector rx1 = random_vector(nx, rng), ry1 = random_vector(ny, rng);
+      const Vector rz1 = random_vector(nz, rng);
+      Vector dy1, dz1;
+      REQUIRE(backend.solve_without_x(rx1, ry1, rz1, objective, products, dy1, dz1));
+      const double t = -0.83;
+      Vector r_combined(nx + ny + nz);
+      r_combined << rx + t * rx1, ry + t * ry1, rz + t * rz1;
+      const Vector combined_reference = lu.solve(r_combined);
+      REQUIRE(backend.x_from_exact_rows(rz + t * rz1, dz + t * dz1, dx));
+      CHECK((dx - combined_reference.head(nx)).norm() <= 1e-8 * combined_reference.norm());
+      CHECK_FALSE(backend.x_from_exact_rows(rz.head(nx - 1), dz, dx));  // too short
+    }
 }
 
 TEST_CASE("diagonal_sum backend: structure detection and automatic choice",

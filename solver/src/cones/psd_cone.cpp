@@ -398,12 +398,16 @@ Matrix congruence_of(const PsdScaling& w, ScalingOperator op) {
 
 }  // namespace
 
+namespace {
+
 // HKM's H^{-1} would be a Lyapunov solve, which no backend for that direction applies.
 void require_nesterov_todd(const PsdScaling& w, const char* what) {
   if (w.direction != PsdDirection::nesterov_todd)
     throw std::logic_error(std::string("PSD scaling: ") + what +
                            " is not formed for the HKM direction");
 }
+
+}  // namespace
 
 Eigen::MatrixXd inverse_gram_of_scaling(const PsdScaling& w) {
   require_nesterov_todd(w, "H^{-1}");

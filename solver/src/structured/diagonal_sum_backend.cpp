@@ -224,13 +224,14 @@ Eigen::MatrixXd DiagonalSumBackend::rx_congruence(const Vector& rx_scaled,
   // Each entry pair (i, j) of R adds R_ij H(e_i e_j' + e_j e_i'): R_ij (v_i v_j' + v_j v_i')
   // (v_i = V e_i) for NT, R_ij (s_i v_j' + v_j s_i' + s_j v_i' + v_i s_j') / 2 for HKM.
   if (has_few_entries(rx_scaled, n) && hkm()) {
-    Eigen::MatrixXd half = Eigen::MatrixXd::Zero(n, n);  // sum of R_ij s_i v_j' (+ s_j v_i')
+    // half = S R V / 2 = sum over all (i, j) of R_ij s_i v_j' / 2; H_X R = half + half'.
+    Eigen::MatrixXd half = Eigen::MatrixXd::Zero(n, n);
     for (Index j = 0; j < n; ++j)
       for (Index i = j; i < n; ++i) {
         const double r = rx_matrix(i, j);
         if (r == 0.0) continue;
-        half.noalias() += (i == j ? 0.5 * r : r) * s_.col(i) * v_.col(j).transpose();
-        if (i != j) half.noalias() += r * s_.col(j) * v_.col(i).transpose();
+        half.noalias() += 0.5 * r * s_.col(i) * v_.col(j).transpose();
+        if (i != j) half.noalias() += 0.5 * r * s_.col(j) * v_.col(i).transpose();
       }
     return half + half.transpose();
   }
@@ -348,7 +349,9 @@ bool DiagonalSumBackend::solve_without_x(const Vector& rx, const Vector& ry, con
   // B = basis_combination(w~) are Gamma w~ (diagonal_sum_gram.hpp).
   const Vector u_coordinates = part.rhs_coordinates - gram_->matrix() * part.dual_coordinates;
   products.a_dx = rows.equality * u_coordinates;
-  products.g_dx_rest = rows.cone_rows * u_coordinates.tail(L + 1);
+  // No GEMV without cone rows: the BLAS rejects its leading dimension 0 (and prints so).
+  products.g_dx_rest =
+      rows.cone_rows.rows() > 0 ? Vector(rows.cone_rows * u_coordinates.tail(L + 1)) : Vector();
   // c'dx entry by entry: the svec entry k of (i, j) is U_ii, or sqrt2 U_ij below the diagonal,
   // with U_ij = -(rz_X)_ij - v_i' dz_X v_j (v_i = V e_i).
   products.c_dx = 0.0;
