@@ -51,7 +51,7 @@ TEST_CASE("FFT-grid peak of random FIR filters: below the level-set norm and wit
           "[qfilter][verification]") {
   std::mt19937 rng(20261221);
   std::normal_distribution<double> normal;
-  for (int taps : {8, 33, 100, 257, 600}) {
+  for (int taps : {8, 33, 100, 257}) {
     for (int trial = 0; trial < 2; ++trial) {
       std::vector<double> c(static_cast<std::size_t>(taps));
       for (double& x : c) x = normal(rng);

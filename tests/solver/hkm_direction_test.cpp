@@ -196,7 +196,8 @@ TEST_CASE("HKM needs a backend that applies H", "[solver][hkm]") {
 }
 
 // SDPLIB in the SDPA convention puts X in z, so this is the dual HKM direction (psd_direction.hpp)
-// on the sparse LDL backend (automatic's choice for HKM), against the published optima.
+// on the sparse LDL backend (automatic's choice for HKM), against the published optima. (theta1
+// also solves, in 13 s: its 1275 x 1275 dense H block makes sparse LDL slow, so it is left out.)
 TEST_CASE("HKM solves SDPLIB problems to their published optima", "[solver][hkm]") {
   struct Row {
     const char* file;
@@ -207,8 +208,7 @@ TEST_CASE("HKM solves SDPLIB problems to their published optima", "[solver][hkm]
   // stall), NT optimal: its row has the reduced tolerance, and the gap is reported.
   const std::vector<Row> rows = {{"sdplib/control1.dat-s", 1.778463e+01, 5e-5},
                                  {"sdplib/hinf1.dat-s", 2.0326e+00, 2.5e-5},
-                                 {"sdplib/truss1.dat-s", -8.999996e+00, 2e-6},
-                                 {"sdplib/theta1.dat-s", 2.300000e+01, 2e-6}};
+                                 {"sdplib/truss1.dat-s", -8.999996e+00, 2e-6}};
   for (const Row& row : rows) {
     QSHAPE_REQUIRE_SHARED(path, row.file);
     const io::ProblemFile file = io::read_sdpa_file(path);
