@@ -80,14 +80,7 @@ const Eigen::MatrixXd& DiagonalSumGram::compute(const Eigen::MatrixXd& v) {
       gamma_(l, k) = value;
     }
 
-  // T_k v = (S_k v + S_k' v) / 2, shifted copies of the border of V.
-  shifted_v_.col(0) = border;
-  for (Index k = 1; k < L; ++k) {
-    auto column = shifted_v_.col(k);
-    column.setZero();
-    column.tail(L - k) += 0.5 * border.head(L - k);
-    column.head(L - k) += 0.5 * border.tail(L - k);
-  }
+  fill_shifted(border, shifted_v_);  // T_k v, shifted copies of the border of V
   for (Index k = 0; k < L; ++k) {
     const double rho = border.head(L - k).dot(border.tail(L - k));
     gamma_(k, L) = rho;
