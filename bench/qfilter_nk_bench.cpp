@@ -112,10 +112,10 @@ struct SweepOptions {
   // Largest n_k of each method: where one solve takes about a minute or more on the project
   // machine (measured 2026-12-13: generic_p 56 s at 64; CSDP 93 s, SDPA 25 s on the P form at 96;
   // CSDP 19 s on the reduced form at 256), or the end of the sweep.
-  std::map<std::string, int> max_nk{
-      {"structured", 1024}, {"structured_hkm", 1024}, {"generic_p", 64},
-      {"generic_reduced", 512}, {"csdp_p", 96},        {"sdpa_p", 96},
-      {"csdp_reduced", 256},    {"sdpa_reduced", 256}};
+  std::map<std::string, int> max_nk{{"structured", 1024},  {"structured_hkm", 1024},
+                                    {"generic_p", 64},     {"generic_reduced", 512},
+                                    {"csdp_p", 96},        {"sdpa_p", 96},
+                                    {"csdp_reduced", 256}, {"sdpa_reduced", 256}};
   int max_nk_verify = 256;  // verification (H-infinity level sets, LMI eigenvalues) up to here
   // KKT backend of the structured method: "diagonal_sum" (the structured backend, forced) or
   // "default" (whatever default_reduced_backend() returns).
@@ -405,8 +405,8 @@ qf::QFilterSpec spec_with_bounds(int nk, int bounds) {
 void register_bounds_sweep(const SweepOptions& options) {
   for (const int bounds : options.bounds_values)
     for (const OptimalMethod method : {OptimalMethod::structured, OptimalMethod::structured_hkm}) {
-      const std::string name = method == OptimalMethod::structured ? "structured_bounds"
-                                                                   : "structured_hkm_bounds";
+      const std::string name =
+          method == OptimalMethod::structured ? "structured_bounds" : "structured_hkm_bounds";
       configure(benchmark::RegisterBenchmark(
           (name + "/nk:" + std::to_string(options.bounds_nk) + "/p:" + std::to_string(bounds))
               .c_str(),
