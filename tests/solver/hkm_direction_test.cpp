@@ -73,7 +73,7 @@ TEST_CASE("HKM scaling: the maps of cone_scaling.hpp from S and Z^-1", "[solver]
     const Vector s = random_interior(cones, rng), z = random_interior(cones, rng);
     Vector ls, lz, lambda_nt;
     const ConeScaling hkm = psd_direction_scaling(cones, PsdDirection::hkm, s, z, ls, lz);
-    const ConeScaling nt = nt_scaling(cones, s, z, lambda_nt);
+    nt_scaling(cones, s, z, lambda_nt);  // the NT lambda of the other cones
     const Index m = s.size();
     auto apply = [&](ScalingOperator op, const Vector& v) {
       Vector out(m);
@@ -119,7 +119,6 @@ TEST_CASE("HKM scaling: the maps of cone_scaling.hpp from S and Z^-1", "[solver]
       Vector out(size);
       CHECK_THROWS_AS(hkm.apply_block(k, ScalingOperator::H_inverse, block(s), out),
                       std::logic_error);
-      static_cast<void>(nt);
       offset += size;
     }
   }
