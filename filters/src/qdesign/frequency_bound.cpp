@@ -13,12 +13,23 @@ namespace qshape::filters {
 
 static_assert(FrequencyBoundKind<QPointBound>);
 static_assert(FrequencyBoundKind<SensitivityPointBound>);
+static_assert(FrequencyBoundKind<QBandBound>);
+static_assert(FrequencyBoundKind<SensitivityBandBound>);
 
 std::string_view kind_of(const FrequencyBound& bound) {
   return std::visit([](const auto& b) -> std::string_view { return b.kind; }, bound);
 }
 std::vector<BoundCone> bound_cones(const FrequencyBound& bound, const QFilterSpec& spec) {
   return std::visit([&](const auto& b) { return b.cones(spec); }, bound);
+}
+BoundLmis bound_lmis(const FrequencyBound& bound, const QFilterSpec& spec) {
+  return std::visit([&](const auto& b) { return b.lmis(spec); }, bound);
+}
+bool has_bound_lmis(const std::vector<FrequencyBound>& bounds) {
+  for (const FrequencyBound& b : bounds)
+    if (std::holds_alternative<QBandBound>(b) || std::holds_alternative<SensitivityBandBound>(b))
+      return true;
+  return false;
 }
 ConstraintCheck check_bound(const FrequencyBound& bound, const QFilterSpec& spec,
                             const TransferFunction& q) {
@@ -91,6 +102,27 @@ void validate_point(double hz, double limit_db, double sample_rate_hz, const std
   require(hz >= 0.0 && hz <= nyquist, ".hz: " + std::to_string(hz) +
                                           " Hz is outside [0, fs/2] = [0, " +
                                           std::to_string(nyquist) + "]");
+  require(!std::isnan(limit_db), ".limit_db: NaN");
+  require(std::isfinite(limit_db), ".limit_db: must be finite (10^(dB/20) > 0 and bounded)");
+}
+
+void validate_band(double low_hz, double high_hz, double limit_db, double sample_rate_hz,
+                   const std::string& field) {
+  auto require = [&](bool ok, const std::string& m) {
+    if (!ok) throw std::invalid_argument(field + m);
+  };
+  const double nyquist = 0.5 * sample_rate_hz;
+  require(std::isfinite(low_hz), ".low_hz: not finite");
+  require(std::isfinite(high_hz), ".high_hz: not finite");
+  require(low_hz >= 0.0 && low_hz <= nyquist, ".low_hz: " + format_bound_number(low_hz) +
+                                                  " Hz is outside [0, fs/2] = [0, " +
+                                                  format_bound_number(nyquist) + "]");
+  require(high_hz >= 0.0 && high_hz <= nyquist, ".high_hz: " + format_bound_number(high_hz) +
+                                                    " Hz is outside [0, fs/2] = [0, " +
+                                                    format_bound_number(nyquist) + "]");
+  require(low_hz < high_hz, ": the band " + format_bound_number(low_hz) + "-" +
+                                format_bound_number(high_hz) +
+                                " Hz is empty (its low edge must be below its high edge)");
   require(!std::isnan(limit_db), ".limit_db: NaN");
   require(std::isfinite(limit_db), ".limit_db: must be finite (10^(dB/20) > 0 and bounded)");
 }

@@ -42,6 +42,8 @@ FrequencyBound parse_as(const std::vector<std::string>& fields) {
 constexpr KindEntry kKinds[] = {
     {QPointBound::kind, &parse_as<QPointBound>},
     {SensitivityPointBound::kind, &parse_as<SensitivityPointBound>},
+    {QBandBound::kind, &parse_as<QBandBound>},
+    {SensitivityBandBound::kind, &parse_as<SensitivityBandBound>},
 };
 
 bool starts_with_letter(const std::string& s) {
@@ -86,6 +88,27 @@ void parse_point_fields(const std::vector<std::string>& fields, std::string_view
     throw std::invalid_argument("expected " + std::string(what) + "HZ:DB, e.g. " +
                                 std::string(what) + "3000:-20");
   hz = parse_number(fields[0], "hz");
+  db = parse_number(fields[1], "db");
+}
+
+void parse_band_fields(const std::vector<std::string>& fields, std::string_view what,
+                       double& low_hz, double& high_hz, double& db) {
+  const std::string form =
+      std::string(what) + "F1-F2:DB, e.g. " + std::string(what) + "11000-13200:-50";
+  if (fields.size() != 2) throw std::invalid_argument("expected " + form);
+  // The '-' between the edges: the first one after a digit or '.' (not a sign, not in "1e-3").
+  const std::string& band = fields[0];
+  std::size_t dash = std::string::npos;
+  for (std::size_t i = 1; i < band.size(); ++i)
+    if (band[i] == '-' &&
+        (std::isdigit(static_cast<unsigned char>(band[i - 1])) || band[i - 1] == '.')) {
+      dash = i;
+      break;
+    }
+  if (dash == std::string::npos)
+    throw std::invalid_argument("band: '" + band + "' is not F1-F2 (expected " + form + ")");
+  low_hz = parse_number(trim(band.substr(0, dash)), "band low edge");
+  high_hz = parse_number(trim(band.substr(dash + 1)), "band high edge");
   db = parse_number(fields[1], "db");
 }
 

@@ -9,6 +9,7 @@
 
 #include <Eigen/SparseCore>
 
+#include "qdesign/bound_lmi_rows.hpp"
 #include "qdesign/named_bound_cones.hpp"
 #include "qdesign/soc3_lmi.hpp"
 #include "qshape/solver/builder.hpp"
@@ -190,6 +191,10 @@ QFilterConicProblem build(const QFilterSpec& spec, Form form) {
     add_brl_lmi(out.realisation, taps, gamma, n > 0 ? &p : nullptr, builder);
   }
   add_bound_cones(s, taps, form == Form::sdpa, builder);
+  std::vector<LinearExpression> theta;
+  for (Index j = 0; j < nk1; ++j)
+    theta.push_back(taps.combination(Eigen::RowVectorXd::Unit(nk1, j)));
+  detail::add_bound_lmis(s, theta, builder);
 
   solver::BuiltProblem built = builder.build();
   out.problem = std::move(built.problem);
@@ -204,7 +209,7 @@ QFilterConicProblem build(const QFilterSpec& spec, Form form) {
       n > 0 && s.lmi_form == LmiForm::p_form_with_positivity ? int(names.constraint("P").cone) : -1;
   layout.first_magnitude_cone = int(out.problem.cones.size());
   for (const solver::ConstraintLocation& c : names.constraints)
-    if (c.name.rfind("bounds[", 0) == 0) {
+    if (c.name.rfind("bounds[", 0) == 0 && c.kind != solver::ConstraintKind::lmi) {
       layout.first_magnitude_cone = int(c.cone);
       break;
     }

@@ -14,6 +14,7 @@
 #include <Eigen/QR>
 #include <Eigen/SparseCore>
 
+#include "qdesign/bound_lmi_rows.hpp"
 #include "qdesign/named_bound_cones.hpp"
 #include "qdesign/soc3_lmi.hpp"
 #include "qshape/filters/qdesign/qfilter_problem.hpp"
@@ -177,7 +178,14 @@ QFilterReducedProblem build_qfilter_reduced_problem(const QFilterSpec& spec) {
   add_border_rows(border, t * taps_from_border, causality_rhs(spec.notch_denominator, spec.delay),
                   "causality", builder);
   add_bound_cones(spec, border, taps_from_border, builder);
-  builder.set_structure(std::make_shared<solver::DiagonalSumDescription>());
+  // The band bounds' Gram matrices are further PSD blocks: no single diagonal-sum structure.
+  if (has_bound_lmis(spec.bounds)) {
+    std::vector<solver::LinearExpression> theta;
+    for (Index j = 0; j < n_taps; ++j) theta.push_back(border.combination(taps_from_border.row(j)));
+    detail::add_bound_lmis(spec, theta, builder);
+  } else {
+    builder.set_structure(std::make_shared<solver::DiagonalSumDescription>());
+  }
 
   solver::BuiltProblem built = builder.build();  // checks the diagonal-sum structure
   out.problem = std::move(built.problem);
@@ -194,8 +202,11 @@ QFilterReducedProblem build_qfilter_reduced_problem(const QFilterSpec& spec) {
   layout.causality_rows = spec.delay;
   layout.psd_cone = int(names.constraint("X").cone);
   layout.first_magnitude_cone = int(out.problem.cones.size());
-  if (!spec.bounds.empty() && !bound_cones(spec.bounds.front(), spec).empty())
-    layout.first_magnitude_cone = int(names.constraint("bounds[0][0]").cone);
+  for (const solver::ConstraintLocation& c : names.constraints)
+    if (c.kind == solver::ConstraintKind::second_order && c.name.rfind("bounds[", 0) == 0) {
+      layout.first_magnitude_cone = int(c.cone);
+      break;
+    }
   return out;
 }
 
@@ -203,7 +214,7 @@ Eigen::MatrixXd QFilterReducedProblem::x_matrix(const Eigen::VectorXd& x) const 
   if (x.size() != problem.num_variables())
     throw std::invalid_argument("x: expected " + std::to_string(problem.num_variables()) +
                                 " entries, got " + std::to_string(x.size()));
-  return solver::smat(x, layout.order);
+  return solver::smat(x.head(solver::svec_size(layout.order)), layout.order);
 }
 
 Eigen::VectorXd QFilterReducedProblem::fir(const Eigen::VectorXd& x) const {
@@ -263,11 +274,18 @@ Eigen::MatrixXd reduced_certificate_lmi(const QFilterSpec& spec, const Eigen::Ve
 
 Eigen::VectorXd QFilterReducedProblem::point(const Eigen::VectorXd& theta, double gamma_value,
                                              const Eigen::MatrixXd& p_matrix) const {
+  if (has_bound_lmis(spec.bounds))
+    throw std::invalid_argument(
+        "point: the band bounds' Gram variables have no closed form in the taps");
   return solver::svec(-reduced_certificate_lmi(spec, theta, gamma_value, p_matrix));
 }
 
 QFilterReducedSdpaDual build_qfilter_reduced_sdpa_dual(const QFilterReducedProblem& reduced) {
   const solver::ConicProblem& primal = reduced.problem;
+  if (has_bound_lmis(reduced.spec.bounds))
+    throw std::invalid_argument(
+        "reduced: band bounds are not supported by the SDPA dual export; export the P form "
+        "(build_qfilter_sdpa_problem) instead");
   const Index n_x = primal.num_variables();
   const Index n_y = primal.num_equalities();
   const Index n_cones = static_cast<Index>(primal.cones.size()) - 1;

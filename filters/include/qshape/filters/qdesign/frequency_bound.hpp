@@ -27,12 +27,32 @@ class TransferFunction;
 // One cone of a bound, affine in the full tap vector theta = (k_1 .. k_{nk+1}):
 //   slack = constant + taps * theta  in  cone.
 // Both formulations map theta to their own variables (qfilter_problem.cpp: theta directly;
-// qfilter_reduced_problem.cpp: theta = M b). A kind that needs auxiliary variables (the
-// sums-of-squares Gram matrices of band bounds) will extend this struct with their coefficients.
+// qfilter_reduced_problem.cpp: theta = M b).
 struct BoundCone {
   solver::ConeSpec cone;
   Eigen::VectorXd constant;
   Eigen::MatrixXd taps;  // cone.size() x (nk + 1)
+};
+
+// One LMI of a bound that owns auxiliary variables (the Gram matrices of a band bound), affine in
+// v = (theta, aux): F0 + sum_k v_k F_k >= 0, with theta = (k_1 .. k_{nk+1}) at v_0 .. v_nk and
+// the bound's own free variables after them. Entries of the lower triangle (row >= col) only;
+// each stands for both (row, col) and (col, row).
+struct BoundLmiEntry {
+  solver::Index variable = -1;  // index into v, or -1 for the constant F0
+  solver::Index row = 0;
+  solver::Index col = 0;
+  double value = 0.0;
+};
+struct BoundLmi {
+  std::string suffix;  // the constraint's name is "bounds[i]." + suffix
+  solver::Index order = 0;
+  std::vector<BoundLmiEntry> entries;
+};
+// The LMIs of one bound and how many free variables they use after the taps.
+struct BoundLmis {
+  solver::Index auxiliary_variables = 0;
+  std::vector<BoundLmi> lmis;
 };
 
 namespace detail {
@@ -52,6 +72,7 @@ struct QPointBound {
 
   double limit() const;  // 10^(limit_db / 20)
   std::vector<BoundCone> cones(const QFilterSpec& spec) const;
+  BoundLmis lmis(const QFilterSpec&) const { return {}; }
   // |Q| from the designed Q, passed when <= limit (1 + 1e-6).
   ConstraintCheck check(const QFilterSpec& spec, const TransferFunction& q) const;
   void validate(double sample_rate_hz, const std::string& field) const;
@@ -74,6 +95,7 @@ struct SensitivityPointBound {
 
   double limit() const;
   std::vector<BoundCone> cones(const QFilterSpec& spec) const;
+  BoundLmis lmis(const QFilterSpec&) const { return {}; }
   // |1 - e^{-jwm} Q(e^{jw})| from the designed Q, passed when <= limit (1 + 1e-6).
   ConstraintCheck check(const QFilterSpec& spec, const TransferFunction& q) const;
   void validate(double sample_rate_hz, const std::string& field) const;
@@ -86,7 +108,62 @@ struct SensitivityPointBound {
   }
 };
 
-using FrequencyBound = std::variant<QPointBound, SensitivityPointBound>;
+namespace detail {
+// The fields "F1-F2", "DB" of a band kind's text (after its "KIND:"); `what` names the form.
+void parse_band_fields(const std::vector<std::string>& fields, std::string_view what,
+                       double& low_hz, double& high_hz, double& db);
+}  // namespace detail
+
+// |Q(e^{jw})| <= 10^(limit_db/20) for every w in the band [2 pi low_hz / fs, 2 pi high_hz / fs],
+// exactly (not on a grid). With F_nf = B / A, z^-m Q = E / A, E = A - B K, so the bound is the
+// nonnegativity of eps^2 |A|^2 - |E|^2 on the band, a sums-of-squares condition with two Gram
+// matrices (band_gram_lmi.hpp). Text "q-band:F1-F2:DB".
+struct QBandBound {
+  static constexpr std::string_view kind = "q-band";
+  double low_hz = 0.0;
+  double high_hz = 0.0;
+  double limit_db = 0.0;
+
+  double limit() const;
+  std::vector<BoundCone> cones(const QFilterSpec&) const { return {}; }
+  BoundLmis lmis(const QFilterSpec& spec) const;
+  // The peak of |Q| over the band on a grid of 64 (L + 1) points (L the degree of E), refined at
+  // its local maxima; passed when <= limit (1 + 1e-6). hz is where the peak is.
+  ConstraintCheck check(const QFilterSpec& spec, const TransferFunction& q) const;
+  void validate(double sample_rate_hz, const std::string& field) const;
+  std::string to_string() const;
+  std::string describe() const;  // "|Q| <= -50 dB on 11000-13200 Hz"
+  static QBandBound from_fields(const std::vector<std::string>& fields) {
+    QBandBound b;
+    detail::parse_band_fields(fields, "q-band:", b.low_hz, b.high_hz, b.limit_db);
+    return b;
+  }
+};
+
+// |1 - z^-m Q(e^{jw})| = |B K / A| <= 10^(limit_db/20) on the whole band, the same
+// sums-of-squares condition with E = B K. Text "sensitivity-band:F1-F2:DB".
+struct SensitivityBandBound {
+  static constexpr std::string_view kind = "sensitivity-band";
+  double low_hz = 0.0;
+  double high_hz = 0.0;
+  double limit_db = 0.0;
+
+  double limit() const;
+  std::vector<BoundCone> cones(const QFilterSpec&) const { return {}; }
+  BoundLmis lmis(const QFilterSpec& spec) const;
+  ConstraintCheck check(const QFilterSpec& spec, const TransferFunction& q) const;
+  void validate(double sample_rate_hz, const std::string& field) const;
+  std::string to_string() const;
+  std::string describe() const;
+  static SensitivityBandBound from_fields(const std::vector<std::string>& fields) {
+    SensitivityBandBound b;
+    detail::parse_band_fields(fields, "sensitivity-band:", b.low_hz, b.high_hz, b.limit_db);
+    return b;
+  }
+};
+
+using FrequencyBound =
+    std::variant<QPointBound, SensitivityPointBound, QBandBound, SensitivityBandBound>;
 
 template <class K>
 concept FrequencyBoundKind = requires(const K& k, const QFilterSpec& spec,
@@ -95,6 +172,7 @@ concept FrequencyBoundKind = requires(const K& k, const QFilterSpec& spec,
                                       const std::vector<std::string>& fields) {
   { K::kind } -> std::convertible_to<std::string_view>;
   { k.cones(spec) } -> std::same_as<std::vector<BoundCone>>;
+  { k.lmis(spec) } -> std::same_as<BoundLmis>;
   { k.check(spec, q) } -> std::same_as<ConstraintCheck>;
   { k.validate(fs, field) } -> std::same_as<void>;
   { k.to_string() } -> std::same_as<std::string>;
@@ -105,6 +183,10 @@ concept FrequencyBoundKind = requires(const K& k, const QFilterSpec& spec,
 // Dispatch over the variant.
 std::string_view kind_of(const FrequencyBound& bound);
 std::vector<BoundCone> bound_cones(const FrequencyBound& bound, const QFilterSpec& spec);
+BoundLmis bound_lmis(const FrequencyBound& bound, const QFilterSpec& spec);
+// Whether any bound of the list owns LMIs (the band kinds): such a problem has no diagonal-sum
+// structure for the structured backend.
+bool has_bound_lmis(const std::vector<FrequencyBound>& bounds);
 ConstraintCheck check_bound(const FrequencyBound& bound, const QFilterSpec& spec,
                             const TransferFunction& q);
 // Throws std::invalid_argument naming `field` (e.g. "QFilterSpec.bounds[2].hz: ...").
@@ -113,10 +195,11 @@ std::string to_string(const FrequencyBound& bound);  // "q:3000:-20", parse_freq
 std::string describe(const FrequencyBound& bound);
 
 // The one text parser (command line, case-study configs, sweep files): "KIND:HZ:DB" with KIND
-// one of q, sensitivity; a bare "HZ:DB" means "q:HZ:DB". Throws std::invalid_argument saying what
+// one of q, sensitivity, or "KIND:F1-F2:DB" with KIND one of q-band, sensitivity-band; a bare
+// "HZ:DB" means "q:HZ:DB". Throws std::invalid_argument saying what
 // is wrong (the caller prefixes the file and line or the field).
 FrequencyBound parse_frequency_bound(std::string_view text);
-// The kinds the parser knows, for help texts: "q, sensitivity".
+// The kinds the parser knows, for help texts: "q, sensitivity, q-band, sensitivity-band".
 std::string frequency_bound_kinds();
 
 // The paper's default bounds: |Q| <= -50 dB at DC and at Nyquist.
@@ -132,6 +215,9 @@ Eigen::VectorXcd notch_times_tap_phases(const QFilterSpec& spec, double hz);
 // Shortest text that reads back to the same double.
 std::string format_bound_number(double v);
 void validate_point(double hz, double limit_db, double sample_rate_hz, const std::string& field);
+// Fields low_hz < high_hz in [0, fs/2], limit_db finite.
+void validate_band(double low_hz, double high_hz, double limit_db, double sample_rate_hz,
+                   const std::string& field);
 }  // namespace detail
 
 }  // namespace qshape::filters

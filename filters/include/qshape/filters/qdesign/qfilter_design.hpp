@@ -2,7 +2,9 @@
 // Q-filter designs: the optimal design of the paper (Sec. 4) solved by the conic engine, and the
 // result type shared with the closed-form designs (closed_form.hpp), so benchmarks compare like
 // with like.
+#include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,8 +84,10 @@ VerificationLevel resolved_verification_level(VerificationLevel level, const QFi
 
 // The check of one frequency bound (frequency_bound.hpp), recomputed from the designed Q.
 struct ConstraintCheck {
-  std::string kind = "q";  // the bound's kind: "q" (|Q|) or "sensitivity" (|1 - z^-m Q|)
-  double hz = 0.0;
+  // The bound's kind: "q" or "q-band" (|Q|), "sensitivity" or "sensitivity-band" (|1 - z^-m Q|).
+  std::string kind = "q";
+  double hz = 0.0;  // the point, or for a band where its peak was found
+  std::optional<std::array<double, 2>> band_hz;         // [f1, f2] for a band bound
   double limit_db = 0.0;                                // the bound in dB
   double achieved_db = 0.0;                             // 20 log10 of the bounded magnitude
   CheckOutcome outcome = CheckOutcome::not_applicable;  // magnitude <= bound (1 + 1e-6)

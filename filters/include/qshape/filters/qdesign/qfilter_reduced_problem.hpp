@@ -29,8 +29,9 @@
 // certificate for real coefficients; the reversed one makes k_hinf the special case a = 1.)
 //
 // Conic problem (engine standard form, qshape/solver/problem.hpp):
-//   variables   x = svec(X) only, X of order n = L + 1 (the library's svec: lower triangle column
-//               by column, off-diagonal entries times sqrt(2))
+//   variables   x = svec(X), X of order n = L + 1 (the library's svec: lower triangle column
+//               by column, off-diagonal entries times sqrt(2)), then the Gram variables of the
+//               band bounds, if any (block "bounds[i].gram")
 //   minimise    x_c = X(L, L)  (= gamma)
 //   subject to  rows 0 .. L-1:           diag_k(Y) - r_a(k) x_c = 0                   (KYP)
 //               next deg-beta rows:      the border lies in the range of the convolution by beta:
@@ -42,6 +43,11 @@
 //                                        (eps_i, Re(1 - F_nf K), Im(1 - F_nf K)) in SOC(3)  (19)
 //                                        with K = sum_j theta_j e^{-j w_i j}, theta = -T^+ J b,
 //                                        so these rows touch the border of X only.
+//               then: the band bounds' LMIs "bounds[i].y1", "bounds[i].y2" (the band kinds of
+//                                        frequency_bound.hpp), affine in theta = M b and their
+//                                        Gram variables. With them the problem has no
+//                                        diagonal-sum description (its structure is null) and
+//                                        is solved by a generic backend.
 // T^+ = (C_beta' C_beta)^{-1} C_beta' is the fixed left inverse (theta = T^+ g exactly when g is in
 // the range of C_beta); for k_hinf C_beta = I and theta = -J b directly.
 // spec.lmi_form and spec.causality do not apply to this form (there is no P and no tap variable).
@@ -107,7 +113,8 @@ struct QFilterReducedProblem {
   // P ((L-1) x (L-1)) from Z = Y - gamma a~ a~' by the diagonal recursion.
   Eigen::MatrixXd p(const Eigen::VectorXd& x) const;
   // The inverse map: x = svec(-certificate LMI(P, g = beta * taps, gamma)); satisfies the KYP
-  // rows exactly for every P, and the other rows when the taps do.
+  // rows exactly for every P, and the other rows when the taps do. Throws std::invalid_argument
+  // for a spec with band bounds (their Gram variables are not a function of the taps).
   Eigen::VectorXd point(const Eigen::VectorXd& taps, double gamma, const Eigen::MatrixXd& p) const;
 };
 
@@ -133,6 +140,7 @@ Eigen::MatrixXd reduced_certificate_lmi(const QFilterSpec& spec, const Eigen::Ve
 // problem it reads  minimise  b'y + sum_i h_i'z_i  s.t.  Z(u) >= 0, blocks(z_i) >= 0,  so its
 // optimal value is MINUS gamma (strong duality: the reduced problem is strictly feasible when the
 // specification is). No equality rows and no SOC cones: solver::io::write_sdpa accepts it.
+// Throws std::invalid_argument for a spec with band bounds (export the P form instead).
 struct QFilterReducedSdpaDual {
   solver::ConicProblem problem;
   solver::Index equality_multipliers = 0;  // y = u.head(this)
