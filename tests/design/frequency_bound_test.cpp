@@ -153,7 +153,7 @@ TEST_CASE("frequency bound text: parse, print, round trip", "[qfilter][frequency
   REQUIRE(std::holds_alternative<SensitivityPointBound>(back));
   CHECK(std::get<SensitivityPointBound>(back).hz == 1234.5678901234567);
   CHECK(std::get<SensitivityPointBound>(back).limit_db == -0.1);
-  CHECK(frequency_bound_kinds() == "q, sensitivity");
+  CHECK(frequency_bound_kinds() == "q, sensitivity, q-band, sensitivity-band");
 }
 
 TEST_CASE("frequency bound text: bad input names what is wrong", "[qfilter][frequency_bound]") {

@@ -11,6 +11,13 @@
 namespace qshape::filters {
 namespace {
 
+// The LMIs bound the magnitude by level (1 - kLevelMargin). The engine leaves its cone slacks
+// about 1e-9 outside the PSD cone, and the Gram form spreads that over the L + 2 coefficients of
+// S1: at -50 dB the designed |Q| then rises up to a few 1e-6 of the level above the LMIs' bound
+// at the band's peak. The margin keeps the designed Q itself within the bound; gamma rises by at
+// most about the same fraction.
+constexpr double kLevelMargin = 1e-5;
+
 double to_rad(const QFilterSpec& spec, double hz) {
   return 2.0 * std::numbers::pi * hz / spec.sample_rate_hz;
 }
@@ -55,8 +62,9 @@ double QBandBound::limit() const {
 }
 
 BoundLmis QBandBound::lmis(const QFilterSpec& spec) const {
-  return detail::band_gram_lmis(detail::band_fir_of_q(spec), spec.notch_denominator, limit(),
-                                to_rad(spec, low_hz), to_rad(spec, high_hz));
+  return detail::band_gram_lmis(detail::band_fir_of_q(spec), spec.notch_denominator,
+                                limit() * (1.0 - kLevelMargin), to_rad(spec, low_hz),
+                                to_rad(spec, high_hz));
 }
 
 ConstraintCheck QBandBound::check(const QFilterSpec& spec, const TransferFunction& q) const {
@@ -82,7 +90,8 @@ double SensitivityBandBound::limit() const {
 
 BoundLmis SensitivityBandBound::lmis(const QFilterSpec& spec) const {
   return detail::band_gram_lmis(detail::band_fir_of_sensitivity(spec), spec.notch_denominator,
-                                limit(), to_rad(spec, low_hz), to_rad(spec, high_hz));
+                                limit() * (1.0 - kLevelMargin), to_rad(spec, low_hz),
+                                to_rad(spec, high_hz));
 }
 
 ConstraintCheck SensitivityBandBound::check(const QFilterSpec& spec,

@@ -1,0 +1,239 @@
+// Exact band bounds (q-band, sensitivity-band): the designed Q checked against the bound on a
+// 2^18-point grid computed here from the taps, gamma against the relaxation that replaces each band
+// by a grid of point bounds, the reduced and the P form against each other, and both against CSDP
+// on the P form's SDPA export.
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <numbers>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "qfilter_csdp_support.hpp"
+#include "qshape/filters/qdesign/qfilter_design.hpp"
+
+using namespace qshape::filters;
+using qshape::testing::CsdpOutcome;
+
+namespace {
+
+struct BandCase {
+  std::string name;
+  QFilterSpec spec;
+};
+
+QFilterSpec paper_notch(double f0, double bw, int m, int nk, std::vector<FrequencyBound> bounds,
+                        QFilterObjective objective = QFilterObjective::k_hinf) {
+  QFilterSpec s = QFilterSpec::paper_notch_bandwidth(26400.0, f0, bw, m, nk);
+  s.bounds = std::move(bounds);
+  s.objective = objective;
+  return s;
+}
+
+// Held-constant configurations: bands touching DC and Nyquist, an interior band, a sensitivity
+// band, m 1 and 2. (Two bands at -40 dB or lower, one of them from DC, and the sensitivity
+// objective with a band in the reduced form, end in numerical_error or almost_optimal today: the
+// engine's endgame, not the formulation, which CSDP solves.)
+std::vector<BandCase> band_cases() {
+  return {
+      {"paper, |Q| band to Nyquist",
+       paper_notch(1000, 400, 2, 12, {QPointBound{0, -50}, QBandBound{11000, 13200, -50}})},
+      {"m 1, |Q| band from DC",
+       paper_notch(2000, 600, 1, 10, {QBandBound{0, 400, -30}, QPointBound{13200, -50}})},
+      {"interior |Q| band",
+       paper_notch(3000, 600, 1, 12,
+                   {QPointBound{0, -50}, QBandBound{7000, 9000, -30}, QPointBound{13200, -50}})},
+      {"sensitivity band", paper_notch(1000, 400, 2, 12,
+                                       {QPointBound{0, -50}, QPointBound{13200, -50},
+                                        SensitivityBandBound{3000, 8000, 0.3}})},
+  };
+}
+
+// The bounded magnitude at w from the taps alone: |E / A_nf| with E = A_nf - B_nf K (|Q|) or
+// B_nf K (|1 - z^-m Q|), by Horner in z^-1 = e^{-jw}.
+double bounded_magnitude(const QFilterSpec& spec, const Eigen::VectorXd& taps, bool sensitivity,
+                         double w) {
+  const std::complex<double> z = std::polar(1.0, -w);
+  auto horner = [&](auto coefficient, int size) {
+    std::complex<double> v = 0.0;
+    for (int k = size - 1; k >= 0; --k) v = v * z + coefficient(k);
+    return v;
+  };
+  const std::complex<double> a =
+      horner([&](int k) { return spec.notch_denominator[std::size_t(k)]; },
+             int(spec.notch_denominator.size()));
+  const std::complex<double> b = horner([&](int k) { return spec.notch_numerator[std::size_t(k)]; },
+                                        int(spec.notch_numerator.size()));
+  const std::complex<double> k = horner([&](int j) { return taps(j); }, int(taps.size()));
+  return std::abs((sensitivity ? b * k : a - b * k) / a);
+}
+
+// max over 2^18 + 1 equally spaced points of the band.
+double grid_maximum(const QFilterSpec& spec, const Eigen::VectorXd& taps, bool sensitivity,
+                    double low_hz, double high_hz) {
+  constexpr int kPoints = 1 << 18;
+  const double w1 = 2 * std::numbers::pi * low_hz / spec.sample_rate_hz;
+  const double w2 = 2 * std::numbers::pi * high_hz / spec.sample_rate_hz;
+  double peak = 0.0;
+  for (int i = 0; i <= kPoints; ++i)
+    peak = std::max(
+        peak, bounded_magnitude(spec, taps, sensitivity, w1 + (w2 - w1) * double(i) / kPoints));
+  return peak;
+}
+
+// The relaxation: each band replaced by 64 (L + 1) point bounds of its kind, L the degree of E.
+QFilterSpec gridded(const QFilterSpec& spec) {
+  QFilterSpec out = spec;
+  out.bounds.clear();
+  const int points = 64 * int(spec.notch_numerator.size() + spec.fir_order);
+  for (const FrequencyBound& bound : spec.bounds) {
+    auto add_grid = [&](auto make, double low, double high) {
+      for (int i = 0; i < points; ++i)
+        out.bounds.push_back(make(low + (high - low) * i / (points - 1)));
+    };
+    if (const auto* q = std::get_if<QBandBound>(&bound))
+      add_grid(
+          [&](double hz) {
+            return FrequencyBound(QPointBound{hz, q->limit_db});
+          },
+          q->low_hz, q->high_hz);
+    else if (const auto* s = std::get_if<SensitivityBandBound>(&bound))
+      add_grid(
+          [&](double hz) {
+            return FrequencyBound(SensitivityPointBound{hz, s->limit_db});
+          },
+          s->low_hz, s->high_hz);
+    else
+      out.bounds.push_back(bound);
+  }
+  return out;
+}
+
+QFilterSolveOptions formulation(QFilterFormulation f) {
+  QFilterSolveOptions options;
+  options.formulation = f;
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("band bounds hold on a 2^18-point grid and both formulations agree", "[qfilter][band]") {
+  for (const BandCase& c : band_cases()) {
+    INFO(c.name);
+    const QFilterDesign reduced =
+        design_optimal_qfilter(c.spec, formulation(QFilterFormulation::reduced));
+    const QFilterDesign p_form =
+        design_optimal_qfilter(c.spec, formulation(QFilterFormulation::p_form));
+    INFO(reduced.message);
+    INFO(p_form.message);
+    REQUIRE(reduced.status == QFilterStatus::optimal);
+    REQUIRE(p_form.status == QFilterStatus::optimal);
+    CHECK(reduced.verification.constraints_check == CheckOutcome::passed);
+    CHECK(p_form.verification.constraints_check == CheckOutcome::passed);
+    std::printf("%-40s gamma reduced %.10f, P form %.10f (%.1e relative)\n", c.name.c_str(),
+                reduced.gamma, p_form.gamma, (reduced.gamma - p_form.gamma) / p_form.gamma);
+    // 2e-7: the sensitivity band's two forms stop 1.2e-7 apart at the engine's 1e-8 tolerances.
+    CHECK(std::abs(reduced.gamma - p_form.gamma) <= 2e-7 * p_form.gamma);
+    for (const QFilterDesign* d : {&reduced, &p_form})
+      for (const FrequencyBound& bound : c.spec.bounds) {
+        const auto* q = std::get_if<QBandBound>(&bound);
+        const auto* s = std::get_if<SensitivityBandBound>(&bound);
+        if (q == nullptr && s == nullptr) continue;
+        const double low = q ? q->low_hz : s->low_hz, high = q ? q->high_hz : s->high_hz;
+        const double limit = q ? q->limit() : s->limit();
+        const double peak = grid_maximum(c.spec, d->taps, s != nullptr, low, high);
+        INFO(describe(bound));
+        std::printf("    %s: 2^18-point peak %+.2e relative to the bound, %s\n",
+                    describe(bound).c_str(), peak / limit - 1.0,
+                    std::string(to_string(d->formulation)).c_str());
+        CHECK(peak <= limit * (1.0 + 1e-7));
+      }
+  }
+}
+
+TEST_CASE("a band bound costs at most 1e-4 of gamma over its 64 (L + 1)-point relaxation",
+          "[qfilter][band][csdp]") {
+  // The relaxation by CSDP on the P form's SDPA export: our engine ends the sensitivity band's
+  // point list almost_optimal (its endgame), and CSDP is an independent route besides.
+  if (!qshape::testing::require_csdp()) return;
+  for (const BandCase& c : band_cases()) {
+    INFO(c.name);
+    const QFilterDesign band = design_optimal_qfilter(c.spec, QFilterSolveOptions{});
+    REQUIRE(band.status == QFilterStatus::optimal);
+    const QFilterSpec relaxed = gridded(c.spec);
+    const QFilterConicProblem exported = build_qfilter_sdpa_problem(relaxed);
+    const auto r = qshape::testing::run_csdp(exported.problem);
+    REQUIRE(r.outcome == CsdpOutcome::solved);
+    const double grid_gamma = r.x(exported.layout.gamma_index);
+    std::printf("%-40s gamma band %.10f, %zu points (CSDP) %.10f (%+.1e)\n", c.name.c_str(),
+                band.gamma, relaxed.bounds.size(), grid_gamma,
+                (band.gamma - grid_gamma) / grid_gamma);
+    CHECK(band.gamma >= grid_gamma * (1.0 - 1e-7));
+    CHECK(band.gamma <= grid_gamma * (1.0 + 1e-4));
+  }
+}
+
+TEST_CASE("band designs agree with CSDP on the P form's SDPA export", "[qfilter][band][csdp]") {
+  if (!qshape::testing::require_csdp()) return;
+  for (const BandCase& c : band_cases()) {
+    INFO(c.name);
+    const QFilterConicProblem exported = build_qfilter_sdpa_problem(c.spec);
+    const auto r = qshape::testing::run_csdp(exported.problem);
+    INFO(r.log);
+    REQUIRE(r.outcome == CsdpOutcome::solved);
+    const double gamma_csdp = r.x(exported.layout.gamma_index);
+    const QFilterDesign ours = design_optimal_qfilter(c.spec, QFilterSolveOptions{});
+    REQUIRE(ours.status == QFilterStatus::optimal);
+    std::printf("%-40s gamma %.10f, CSDP %.10f (%.1e relative)\n", c.name.c_str(), ours.gamma,
+                gamma_csdp, (ours.gamma - gamma_csdp) / gamma_csdp);
+    CHECK(std::abs(ours.gamma - gamma_csdp) <= 1e-7 * gamma_csdp);
+  }
+}
+
+TEST_CASE("a band that five taps cannot meet is infeasible, with a certificate",
+          "[qfilter][band]") {
+  // -80 dB from 8 kHz to Nyquist with nk 4 and m 2 (three free taps); with nk 12 the same band is
+  // met (checked), so the certificate is about the taps, not the band.
+  QFilterSpec spec = paper_notch(1000, 400, 2, 4, {QBandBound{8000, 13200, -80}});
+  QFilterSpec wider = spec;
+  wider.fir_order = 12;
+  CHECK(design_optimal_qfilter(wider, QFilterSolveOptions{}).status == QFilterStatus::optimal);
+  for (QFilterFormulation f : {QFilterFormulation::reduced, QFilterFormulation::p_form}) {
+    const QFilterDesign d = design_optimal_qfilter(spec, formulation(f));
+    INFO(d.message);
+    CHECK((d.status == QFilterStatus::infeasible || d.status == QFilterStatus::almost_infeasible));
+    CHECK_THAT(d.message, Catch::Matchers::Contains("|Q| <= -80 dB on 8000-13200 Hz"));
+  }
+}
+
+TEST_CASE("band bounds: validation names the field, text forms round-trip", "[qfilter][band]") {
+  using Catch::Matchers::Contains;
+  QFilterSpec spec = paper_notch(1000, 400, 2, 8, {QBandBound{2000, 1000, -40}});
+  CHECK_THROWS_WITH(spec.validate(), Contains("bounds[0]") && Contains("is empty"));
+  spec.bounds = {QBandBound{1000, 1000, -40}};
+  CHECK_THROWS_WITH(spec.validate(), Contains("bounds[0]") && Contains("is empty"));
+  spec.bounds = {QBandBound{1000, 14000, -40}};
+  CHECK_THROWS_WITH(spec.validate(), Contains("bounds[0].high_hz") && Contains("outside"));
+  spec.bounds = {SensitivityBandBound{-1, 100, 3}};
+  CHECK_THROWS_WITH(spec.validate(), Contains("bounds[0].low_hz"));
+  spec.bounds = {QBandBound{0, 100, std::nan("")}};
+  CHECK_THROWS_WITH(spec.validate(), Contains("bounds[0].limit_db: NaN"));
+
+  const FrequencyBound b = parse_frequency_bound("q-band:1.1e4-13200:-50");
+  REQUIRE(std::holds_alternative<QBandBound>(b));
+  CHECK(std::get<QBandBound>(b).low_hz == 11000.0);
+  CHECK(std::get<QBandBound>(b).high_hz == 13200.0);
+  CHECK(std::get<QBandBound>(b).limit_db == -50.0);
+  CHECK(to_string(b) == "q-band:11000-13200:-50");
+  CHECK(to_string(parse_frequency_bound("Sensitivity-Band: 2e3-9e3 : 3")) ==
+        "sensitivity-band:2000-9000:3");
+  CHECK(describe(b) == "|Q| <= -50 dB on 11000-13200 Hz");
+  CHECK_THROWS_WITH(parse_frequency_bound("q-band:11000:-50"), Contains("is not F1-F2"));
+  CHECK_THROWS_WITH(parse_frequency_bound("q-band:1-2-3:-50"),
+                    Contains("band high edge: '2-3' is not a number"));
+  CHECK_THROWS_WITH(parse_frequency_bound("sensitivity-band:1-2"),
+                    Contains("expected sensitivity-band:F1-F2:DB"));
+}
