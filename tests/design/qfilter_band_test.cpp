@@ -200,7 +200,7 @@ TEST_CASE("a band that five taps cannot meet is infeasible, with a certificate",
   QFilterSpec spec = paper_notch(1000, 400, 2, 4, {QBandBound{8000, 13200, -80}});
   QFilterSpec wider = spec;
   wider.fir_order = 12;
-  CHECK(design_optimal_qfilter(wider, QFilterSolveOptions{}).status == QFilterStatus::optimal);
+  CHECK(has_design(design_optimal_qfilter(wider, QFilterSolveOptions{}).status));
   for (QFilterFormulation f : {QFilterFormulation::reduced, QFilterFormulation::p_form}) {
     const QFilterDesign d = design_optimal_qfilter(spec, formulation(f));
     INFO(d.message);

@@ -1,5 +1,6 @@
 // The band kinds of frequency_bound.hpp: |Q| and |1 - z^-m Q| bounded on a whole band through
 // the Gram-matrix LMIs of band_gram_lmi.hpp, checked on a refined grid.
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -11,12 +12,17 @@
 namespace qshape::filters {
 namespace {
 
-// The LMIs bound the magnitude by level (1 - kLevelMargin). The engine leaves its cone slacks
-// about 1e-9 outside the PSD cone, and the Gram form spreads that over the L + 2 coefficients of
-// S1: at -50 dB the designed |Q| then rises up to a few 1e-6 of the level above the LMIs' bound
-// at the band's peak. The margin keeps the designed Q itself within the bound; gamma rises by at
-// most about the same fraction.
-constexpr double kLevelMargin = 1e-5;
+// The LMIs bound the magnitude by lmi_level(level) = level (1 - 1e-5) - 1e-8, not by the level
+// itself. The engine meets its cone and equality residuals to about 1e-9 in absolute terms; the
+// Gram form spreads that over the L + 2 coefficients of S1, and restoring (15) exactly moves the
+// first m taps by as much. The designed |Q| then ends up to about 2e-9 above the LMIs' bound at
+// the band's peak: a few 1e-6 of the level at -50 dB, 2e-5 at -80 dB. The margin keeps the
+// designed Q itself within the bound; gamma rises by at most about the same fraction.
+double lmi_level(double level) {
+  constexpr double kRelativeMargin = 1e-5;
+  constexpr double kAbsoluteMargin = 1e-8;
+  return std::max(level * (1.0 - kRelativeMargin) - kAbsoluteMargin, 0.5 * level);
+}
 
 double to_rad(const QFilterSpec& spec, double hz) {
   return 2.0 * std::numbers::pi * hz / spec.sample_rate_hz;
@@ -63,8 +69,7 @@ double QBandBound::limit() const {
 
 BoundLmis QBandBound::lmis(const QFilterSpec& spec) const {
   return detail::band_gram_lmis(detail::band_fir_of_q(spec), spec.notch_denominator,
-                                limit() * (1.0 - kLevelMargin), to_rad(spec, low_hz),
-                                to_rad(spec, high_hz));
+                                lmi_level(limit()), to_rad(spec, low_hz), to_rad(spec, high_hz));
 }
 
 ConstraintCheck QBandBound::check(const QFilterSpec& spec, const TransferFunction& q) const {
@@ -90,8 +95,7 @@ double SensitivityBandBound::limit() const {
 
 BoundLmis SensitivityBandBound::lmis(const QFilterSpec& spec) const {
   return detail::band_gram_lmis(detail::band_fir_of_sensitivity(spec), spec.notch_denominator,
-                                limit() * (1.0 - kLevelMargin), to_rad(spec, low_hz),
-                                to_rad(spec, high_hz));
+                                lmi_level(limit()), to_rad(spec, low_hz), to_rad(spec, high_hz));
 }
 
 ConstraintCheck SensitivityBandBound::check(const QFilterSpec& spec,
