@@ -209,6 +209,30 @@ TEST_CASE("a band that five taps cannot meet is infeasible, with a certificate",
   }
 }
 
+TEST_CASE("a |Q| band over the notch centre is infeasible at every nk, without a solve",
+          "[qfilter][band]") {
+  // 1 - z^-m Q = F_nf K vanishes at f0 = 1 kHz, so |Q(f0)| = 1 for every K (checked below on the
+  // design without the band); CSDP certifies the nk 12 problem infeasible as well.
+  QFilterSpec spec = paper_notch(1000, 400, 2, 12, {QPointBound{0, -50}});
+  const QFilterDesign free = design_optimal_qfilter(spec, QFilterSolveOptions{});
+  REQUIRE(free.status == QFilterStatus::optimal);
+  CHECK(std::abs(std::abs(free.q.evaluate(2 * std::numbers::pi * 1000 / 26400.0)) - 1.0) <= 1e-9);
+  spec.bounds.push_back(QBandBound{800, 1200, -20});
+  for (QFilterFormulation f : {QFilterFormulation::reduced, QFilterFormulation::p_form}) {
+    const QFilterDesign d = design_optimal_qfilter(spec, formulation(f));
+    CHECK(d.status == QFilterStatus::infeasible);
+    CHECK(d.iterations == 0);
+    CHECK_THAT(d.message, Catch::Matchers::Contains("bounds[1] (|Q| <= -20 dB on 800-1200 Hz)") &&
+                              Catch::Matchers::Contains("contains 1000 Hz"));
+  }
+  const FirOrderSearch search = find_smallest_feasible_fir_order(spec, 64, QFilterSolveOptions{});
+  CHECK(search.fir_order == -1);
+  CHECK(search.tried.empty());
+  // A band below the notch centre is not affected.
+  spec.bounds.back() = QBandBound{0, 200, -20};
+  CHECK(has_design(design_optimal_qfilter(spec, QFilterSolveOptions{}).status));
+}
+
 TEST_CASE("band bounds: validation names the field, text forms round-trip", "[qfilter][band]") {
   using Catch::Matchers::Contains;
   QFilterSpec spec = paper_notch(1000, 400, 2, 8, {QBandBound{2000, 1000, -40}});

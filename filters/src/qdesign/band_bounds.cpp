@@ -44,7 +44,8 @@ ConstraintCheck band_check(std::string_view kind, double low_hz, double high_hz,
   c.band_hz = std::array<double, 2>{low_hz, high_hz};
   const detail::BandPeak peak = detail::band_peak(magnitude, to_rad(spec, low_hz),
                                                   to_rad(spec, high_hz), band_grid_points(spec));
-  c.hz = peak.w * spec.sample_rate_hz / (2.0 * std::numbers::pi);
+  // Clamped: the conversion back from rad/sample may land a rounding error outside the band.
+  c.hz = std::clamp(peak.w * spec.sample_rate_hz / (2.0 * std::numbers::pi), low_hz, high_hz);
   c.achieved_db = 20.0 * std::log10(peak.value);
   c.outcome = peak.value <= limit * (1.0 + 1e-6) ? CheckOutcome::passed : CheckOutcome::failed;
   return c;

@@ -1,11 +1,14 @@
 // The optimal Q filter solved by the conic engine (reduced or P form), and the search for the
 // smallest feasible nk.
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include <fmt/format.h>
+
+#include "qdesign/band_feasibility.hpp"
 
 #include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/qdesign/qfilter_memory.hpp"
@@ -165,8 +168,24 @@ void QFilterSolveOptions::validate() const {
 
 namespace {
 
+// Infeasible without a solve (band_feasibility.hpp): the certificate is a frequency.
+QFilterDesign infeasible_without_solve(const QFilterSpec& spec, const std::string& reason) {
+  QFilterDesign design;
+  design.method = QFilterMethod::optimal;
+  design.status = QFilterStatus::infeasible;
+  design.sample_time = spec.sample_time();
+  design.delay = spec.delay;
+  design.gamma = std::numeric_limits<double>::quiet_NaN();
+  design.q = TransferFunction::gain(0.0, spec.sample_time());
+  design.message = "infeasible: " + reason;
+  return design;
+}
+
 QFilterDesign design_optimal(const QFilterSpec& spec, const QFilterSolveOptions& options,
                              QFilterSolverCache* cache) {
+  spec.validate();
+  if (const auto reason = detail::impossible_band(spec))
+    return infeasible_without_solve(spec, *reason);
   check_design_memory(spec, options);  // before the problem is built
   const solver::Options engine = engine_options(options);
   if (options.formulation == QFilterFormulation::p_form)
@@ -197,6 +216,7 @@ FirOrderSearch find_smallest_feasible_fir_order(const QFilterSpec& spec, int max
     throw std::invalid_argument("max_fir_order: must be >= max(delay - 1, 0) = " +
                                 std::to_string(lower));
   FirOrderSearch out;
+  if (detail::impossible_band(spec)) return out;  // infeasible at every nk, nothing to try
   auto decide = [&](int nk) {
     out.tried.push_back(nk);
     return feasibility(spec, nk, options, out.last_status);
