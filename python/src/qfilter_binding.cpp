@@ -1,6 +1,7 @@
 // qshape.design_qfilter: the optimal Q filter of the paper (Sec. 4) for its notch F_nf, or the
 // closed-form Chen-Tomizuka band-pass Q, built and solved by the same library calls as the
 // command line `qshape qfilter`, so both give the same numbers.
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -32,9 +33,11 @@ The Q filter of 1 - z^-m Q = F_nf K for the paper's notch
 F_nf = (1 - 2 cos w0 z^-1 + z^-2)/(1 - 2 alpha cos w0 z^-1 + alpha^2 z^-2), w0 = 2 pi f0/fs,
 with alpha given, or alpha = 1 - pi bw/fs (give exactly one of bw and alpha).
 m: delay >= 0; nk: FIR order of K (nk + 1 taps; required for method="optimal").
-bounds: [(hz, db), ...] bounds |Q(e^{j 2 pi hz/fs})| <= 10^(db/20); an entry may also be the
-text "q:HZ:DB" or "sensitivity:HZ:DB" (|1 - z^-m Q| <= 10^(DB/20)); None gives the paper's
--50 dB at DC and at fs/2.  objective: "k" (min ||K||_inf, the paper) or "sensitivity"
+bounds: [(hz, db), ...] bounds |Q(e^{j 2 pi hz/fs})| <= 10^(db/20); an entry may also be a
+band ("q", (f1, f2), db) (|Q| <= 10^(db/20) on the whole band f1..f2 Hz) or
+("sensitivity", (f1, f2), db) (|1 - z^-m Q| there), or the text of `qshape qfilter
+--constraint`: "q:HZ:DB", "sensitivity:HZ:DB", "q-band:F1-F2:DB", "sensitivity-band:F1-F2:DB".
+None gives the paper's -50 dB at DC and at fs/2.  objective: "k" (min ||K||_inf, the paper) or "sensitivity"
 (min ||1 - z^-m Q||_inf).  method: "optimal" (conic engine) or "closed-form".
 backend: "structured" (reduced P-free form, the default) or "generic" (P form of (18)).
 direction: the engine's search direction in the PSD block, "auto" (HKM for "structured", NT
@@ -57,10 +60,31 @@ std::string argument_for_field(const std::string& message) {
   return "";
 }
 
-// Each bound a pair (hz, db) on |Q|, or the text form "KIND:HZ:DB" (frequency_bound.hpp).
+// ("q" | "sensitivity", (f1, f2), db): a band bound on |Q| or |1 - z^-m Q|.
+FrequencyBound band_bound(const py::sequence& item, const std::string& name) {
+  const py::object on = item[0];
+  const std::string kind = py::isinstance<py::str>(on) ? on.cast<std::string>() : "";
+  if (kind != "q" && kind != "sensitivity")
+    throw py::value_error(name + "[0]: expected \"q\" (|Q|) or \"sensitivity\" (|1 - z^-m Q|)");
+  const py::object band = item[1];
+  if (!py::isinstance<py::sequence>(band) || py::isinstance<py::str>(band) || py::len(band) != 2)
+    throw py::value_error(name + "[1]: expected the band (f1, f2) in Hz");
+  const auto edges = py::reinterpret_borrow<py::sequence>(band);
+  const double f1 = real_number(edges[0], name + " f1");
+  const double f2 = real_number(edges[1], name + " f2");
+  const double db = real_number(item[2], name + " db");
+  if (kind == "q") return filters::QBandBound{f1, f2, db};
+  return filters::SensitivityBandBound{f1, f2, db};
+}
+
+// Each bound a pair (hz, db) on |Q|, a band (on, (f1, f2), db), or any text of
+// parse_frequency_bound ("sensitivity:HZ:DB", "q-band:F1-F2:DB", ...). Band edges and Nyquist
+// are checked by QFilterSpec::validate (named bounds[i] there).
 std::vector<FrequencyBound> make_bounds(py::handle bounds) {
   if (!py::isinstance<py::sequence>(bounds) || py::isinstance<py::str>(bounds))
-    throw py::value_error("bounds: expected a list of (hz, db) pairs or 'kind:hz:db' strings");
+    throw py::value_error(
+        "bounds: expected a list of (hz, db) pairs, (\"q\"|\"sensitivity\", (f1, f2), db) "
+        "bands or 'kind:...' strings");
   std::vector<FrequencyBound> constraints;
   const auto list = py::reinterpret_borrow<py::sequence>(bounds);
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -74,8 +98,15 @@ std::vector<FrequencyBound> make_bounds(py::handle bounds) {
       }
       continue;
     }
-    if (!py::isinstance<py::sequence>(item) || py::isinstance<py::str>(item) || py::len(item) != 2)
-      throw py::value_error(name + ": expected a pair (hz, db)");
+    const bool sequence = py::isinstance<py::sequence>(item) && !py::isinstance<py::str>(item);
+    if (sequence && py::len(item) == 3) {
+      constraints.push_back(band_bound(py::reinterpret_borrow<py::sequence>(item), name));
+      continue;
+    }
+    if (!sequence || py::len(item) != 2)
+      throw py::value_error(name +
+                            ": expected a pair (hz, db) or a band (\"q\"|\"sensitivity\", (f1, "
+                            "f2), db)");
     const auto pair = py::reinterpret_borrow<py::sequence>(item);
     constraints.push_back(filters::QPointBound{real_number(pair[0], name + " hz"),
                                                real_number(pair[1], name + " db")});
@@ -116,6 +147,14 @@ py::dict verification_dict(const filters::QFilterVerification& v) {
   return d;
 }
 
+// [f1, f2] of a band bound's check, a list as in the command's JSON.
+py::list band_list(const std::array<double, 2>& band) {
+  py::list out;
+  out.append(band[0]);
+  out.append(band[1]);
+  return out;
+}
+
 // The fields of `qshape qfilter --json`, numpy arrays for the vectors.
 py::dict design_dict(const QFilterSpec& spec, const QFilterDesign& d) {
   const bool has = filters::has_design(d.status);
@@ -128,6 +167,7 @@ py::dict design_dict(const QFilterSpec& spec, const QFilterDesign& d) {
     row["limit_db"] = c.limit_db;
     row["achieved_db"] = number_or_none(c.achieved_db);
     row["check"] = std::string(filters::to_string(c.outcome));
+    if (c.band_hz) row["band_hz"] = band_list(*c.band_hz);
     constraints.append(row);
   }
   if (!has)
@@ -139,6 +179,7 @@ py::dict design_dict(const QFilterSpec& spec, const QFilterDesign& d) {
       row["hz"] = c.hz;
       row["limit_db"] = c.limit_db;
       row["achieved_db"] = py::none();
+      if (c.band_hz) row["band_hz"] = band_list(*c.band_hz);
       constraints.append(row);
     }
   py::dict out;

@@ -167,7 +167,7 @@ TEST_CASE("bad constraints.extra entries name the file, line and entry", "[confi
                  Catch::Contains("KIND one of q, sensitivity"));
   CHECK_THAT(config_error("[constraints]\nextra = [\n  \"q:1:2\",\n  \"band:1:2\"]\n"),
              Catch::StartsWith("bad.toml:4: key 'constraints.extra[1]': unknown bound kind "
-                               "'band' (known: q, sensitivity)"));
+                               "'band' (known: q, sensitivity, q-band, sensitivity-band)"));
   CHECK_THAT(config_error("[constraints]\nextra = [{ kind = \"band\", hz = 1.0, db = 2.0 }]\n"),
              Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': unknown bound kind "
                                "'band'"));
@@ -204,4 +204,60 @@ TEST_CASE("a config file that cannot be read is named", "[config]") {
   CHECK_THROWS_WITH(qe::load_case_study_config(path),
                     Catch::Contains(path.string() + ":3: key 'q2.n_k'"));
   std::filesystem::remove(path);
+}
+
+TEST_CASE("constraints.extra takes band bounds as text and as { on, band_hz, db } tables",
+          "[config][band]") {
+  // The tables read by the reader shared with qfilter --spec; each compared with the parser's
+  // reading of the equivalent text.
+  const qe::CaseStudyConfig c = qe::parse_case_study_config(
+      "[constraints]\nextra = [\"q-band:11000-13200:-50\",\n"
+      "  { on = \"q\", band_hz = [11000, 13200], db = -50 },\n"
+      "  { on = \"sensitivity\", band_hz = [100.5, 200], db = -6.5 },\n"
+      "  { on = \"sensitivity\", hz = 3000, db = -6 },\n"
+      "  { kind = \"sensitivity-band\", band_hz = [1, 2], db = 3 },\n"
+      "  { hz = 500, db = -20 }]\n",
+      "bands.toml");
+  const std::vector<std::string> texts = {
+      "q-band:11000-13200:-50", "q-band:11000-13200:-50", "sensitivity-band:100.5-200:-6.5",
+      "sensitivity:3000:-6",    "sensitivity-band:1-2:3", "q:500:-20"};
+  REQUIRE(c.extra_bounds.size() == texts.size());
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    INFO(texts[i]);
+    const qf::FrequencyBound expected = qf::parse_frequency_bound(texts[i]);
+    CHECK(c.extra_bounds[i].index() == expected.index());
+    CHECK(qf::to_string(c.extra_bounds[i]) == qf::to_string(expected));
+  }
+  const auto* band = std::get_if<qf::SensitivityBandBound>(&c.extra_bounds[2]);
+  REQUIRE(band != nullptr);
+  CHECK(band->low_hz == 100.5);
+  CHECK(band->high_hz == 200.0);
+  CHECK(band->limit_db == -6.5);
+}
+
+TEST_CASE("bad band bounds in constraints.extra name the file, line and field", "[config][band]") {
+  // fs 26.4 kHz (paper.toml): Nyquist 13.2 kHz.
+  CHECK_THAT(config_error("[constraints]\nextra = [\n  { hz = 1, db = 2 },\n"
+                          "  { on = \"q\", band_hz = [11000, 14000], db = -50 }]\n"),
+             Catch::StartsWith("bad.toml:4: key 'constraints.extra[1].high_hz': 14000 Hz is "
+                               "outside [0, fs/2]"));
+  CHECK_THAT(config_error("[constraints]\nextra = [{ band_hz = [13000, 12000], db = -50 }]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': the band 13000-12000 Hz "
+                               "is empty"));
+  CHECK_THAT(config_error("[constraints]\nextra = [{ band_hz = [500, 500], db = -50 }]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0]': the band 500-500 Hz is "
+                               "empty"));
+  CHECK_THAT(config_error("[constraints]\nextra = [{ band_hz = [500], db = -50 }]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0].band_hz': expected [F1, "
+                               "F2]"));
+  CHECK_THAT(config_error("[constraints]\nextra = [{ hz = 1, band_hz = [1, 2], db = -50 }]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0].band_hz': give exactly one "
+                               "of hz"));
+  CHECK_THAT(config_error("[constraints]\nextra = [{ on = \"x\", hz = 1, db = -50 }]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0].on': expected \"q\""));
+  CHECK_THAT(
+      config_error("[constraints]\nextra = [{ on = \"q\", kind = \"q\", hz = 1, db = 2 }]\n"),
+      Catch::StartsWith("bad.toml:2: key 'constraints.extra[0].kind': give 'on' or"));
+  CHECK_THAT(config_error("[constraints]\nextra = [{ band = [1, 2], db = -50 }]\n"),
+             Catch::StartsWith("bad.toml:2: key 'constraints.extra[0].band': unknown key"));
 }

@@ -23,67 +23,15 @@
 #include "case_study/q_design_step.hpp"
 #include "commands/commands.hpp"
 #include "config/case_study_config.hpp"
+#include "qfilter_cli_run.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
 #include "qshape/solver/solve.hpp"
 #include "test_data.hpp"
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-// Captures std::cout / std::cerr for the lifetime of the object.
-class CaptureStreams {
- public:
-  CaptureStreams()
-      : old_out_(std::cout.rdbuf(out_.rdbuf())), old_err_(std::cerr.rdbuf(err_.rdbuf())) {}
-  ~CaptureStreams() {
-    std::cout.rdbuf(old_out_);
-    std::cerr.rdbuf(old_err_);
-  }
-  CaptureStreams(const CaptureStreams&) = delete;
-  CaptureStreams& operator=(const CaptureStreams&) = delete;
-  std::ostringstream& out() { return out_; }
-  std::ostringstream& err() { return err_; }
-
- private:
-  std::ostringstream out_, err_;
-  std::streambuf* old_out_;
-  std::streambuf* old_err_;
-};
-
-// `qshape qfilter <args>` as src/main.cpp runs it.
-CliRun run_qfilter(const std::vector<std::string>& args) {
-  using qshape::cli::ExitCode;
-  CLI::App app{"qshape"};
-  app.require_subcommand(1);
-  qshape::cli::CommandContext context;
-  qshape::cli::register_qfilter_command(app, context);
-  std::vector<std::string> storage = {"qshape", "qfilter"};
-  storage.insert(storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : storage) argv.push_back(s.data());
-  CliRun run;
-  {
-    CaptureStreams capture;
-    try {
-      app.parse(static_cast<int>(argv.size()), argv.data());
-      run.exit_code = qshape::cli::to_int(context.exit_code);
-    } catch (const CLI::ParseError& e) {
-      const int rc = app.exit(e, capture.out(), capture.err());
-      run.exit_code = rc == 0 ? 0 : qshape::cli::to_int(ExitCode::bad_input);
-    } catch (const std::invalid_argument& e) {
-      capture.err() << "qshape: error: " << e.what() << "\n";
-      run.exit_code = qshape::cli::to_int(ExitCode::bad_input);
-    }
-    run.out = capture.out().str();
-    run.err = capture.err().str();
-  }
-  return run;
-}
+using qshape::testing::CliRun;
+using qshape::testing::run_qfilter;
 
 const std::vector<std::string> kPaper = {"--fs", "26400", "--f0", "1000",
                                          "--bw", "400",   "--m",  "2"};
@@ -95,10 +43,7 @@ std::vector<std::string> paper(std::vector<std::string> extra) {
 }
 
 std::filesystem::path temp_file(const std::string& name) {
-  static std::atomic<int> counter{0};
-  return std::filesystem::temp_directory_path() /
-         ("qshape_qfilter_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) +
-          "_" + name);
+  return qshape::testing::qfilter_temp_file("qshape_qfilter_cli_", name);
 }
 
 }  // namespace

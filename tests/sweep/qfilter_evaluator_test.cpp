@@ -121,7 +121,8 @@ TEST_CASE("qfilter `constraints` as KIND:HZ:DB strings give the points of the hz
   // Bad entries name the parameter and quote the parser.
   for (const auto& [text, what] : std::initializer_list<std::pair<const char*, const char*>>{
            {R"(["sensitivity:abc:-6"])", "hz: 'abc' is not a number"},
-           {R"(["band:1:2"])", "unknown bound kind 'band' (known: q, sensitivity)"},
+           {R"(["band:1:2"])",
+            "unknown bound kind 'band' (known: q, sensitivity, q-band, sensitivity-band)"},
            {R"(["q:nan:-6"])", "hz: 'nan' is not a finite number"},
            {R"([[1000]])", "not a [hz, db] pair"},
            {R"([[-5, -6]])", "hz >= 0"}}) {

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
 #include "fake_experiment.hpp"
+#include "sweep/bound_parameter.hpp"
+#include "sweep/point_evaluator.hpp"
 #include "sweep/sweep_points.hpp"
 #include "sweep/sweep_spec.hpp"
 
@@ -113,4 +115,59 @@ TEST_CASE("shards split the points deterministically and K/N is checked", "[swee
   CHECK(seen == 10);  // every point in exactly one shard
   for (const char* bad : {"0/3", "4/3", "a/3", "3", "1/0", "-1/2", "1/2x"})
     CHECK_THROWS_WITH(parse_shard(bad), Catch::Contains("--shard"));
+}
+
+TEST_CASE("sweep `constraints` take bound tables, read as the bounds' text", "[sweep][band]") {
+  // The qfilter base's parameter `constraints`: a table becomes the text of its bound, which the
+  // base parses (frequency_bounds_of); compared with parse_frequency_bound of the same text.
+  const SweepSpec spec = parse_sweep_spec(
+      "base = \"qfilter\"\n[parameters]\n"
+      "constraints = [{ on = \"q\", band_hz = [11000, 13200], db = -50 }, [5000, -20],\n"
+      "  { on = \"sensitivity\", hz = 3000, db = -6 }]\n"
+      "[axes]\nconstraints = [[\"q:0:-50\"], [{ on = \"sensitivity\", band_hz = [1, 2.5], "
+      "db = 3 }]]\n",
+      "s.toml", &describe_experiment);
+  const auto bounds = frequency_bounds_of("constraints", spec.parameters["constraints"]);
+  const std::vector<std::string> texts = {"q-band:11000-13200:-50", "q:5000:-20",
+                                          "sensitivity:3000:-6"};
+  REQUIRE(bounds.size() == texts.size());
+  for (std::size_t i = 0; i < texts.size(); ++i)
+    CHECK(qshape::filters::to_string(bounds[i]) ==
+          qshape::filters::to_string(qshape::filters::parse_frequency_bound(texts[i])));
+  CHECK(bounds[0].index() ==
+        qshape::filters::FrequencyBound(qshape::filters::QBandBound{}).index());
+  REQUIRE(spec.axes.size() == 1);
+  REQUIRE(spec.axes[0].values.size() == 2);
+  const auto axis_bound = frequency_bounds_of("constraints", spec.axes[0].values[1]);
+  REQUIRE(axis_bound.size() == 1);
+  const auto* band = std::get_if<qshape::filters::SensitivityBandBound>(&axis_bound[0]);
+  REQUIRE(band != nullptr);
+  CHECK(band->low_hz == 1.0);
+  CHECK(band->high_hz == 2.5);
+  CHECK(band->limit_db == 3.0);
+}
+
+TEST_CASE("bad bound tables in a sweep name the line and the entry", "[sweep][band]") {
+  auto sweep_error = [](const std::string& text) {
+    try {
+      (void)parse_sweep_spec(text, "s.toml", &describe_experiment);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(sweep_error("base = \"qfilter\"\n[parameters]\nconstraints = [\n  [1, 2],\n"
+                         "  { on = \"q\", band_hz = [1], db = -50 }]\n"),
+             Catch::StartsWith("s.toml:5: key 'parameters.constraints[1].band_hz': expected [F1, "
+                               "F2]"));
+  CHECK_THAT(sweep_error("base = \"qfilter\"\n[axes]\nconstraints = [[], [{ hz = 1 }]]\n"),
+             Catch::StartsWith("s.toml:3: key 'axes.constraints[1][0].db': missing"));
+  CHECK_THAT(sweep_error("base = \"qfilter\"\n[parameters]\n"
+                         "constraints = [{ band_hz = [1, 2], db = 3, width = 1 }]\n"),
+             Catch::StartsWith("s.toml:3: key 'parameters.constraints[0].width': unknown key"));
+  // A band the base's validation refuses (empty): the parser's message through the base.
+  const SweepSpec spec = parse_sweep_spec(
+      "base = \"qfilter\"\n[parameters]\nconstraints = [{ band_hz = [2, 1], db = 3 }]\n", "s.toml",
+      &describe_experiment);
+  CHECK(spec.parameters["constraints"] == nlohmann::json::array({"q-band:2-1:3"}));
 }

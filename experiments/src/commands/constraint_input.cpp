@@ -31,6 +31,22 @@ FrequencyBound parse_constraint_option(const std::string& text) {
   }
 }
 
+FrequencyBound parse_band_option(const std::string& text) {
+  const std::string prefix = "--band '" + text + "': ";
+  const std::size_t colon = text.find(':');
+  std::string on = trim(text.substr(0, colon));
+  for (char& c : on) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (colon == std::string::npos || (on != "q" && on != "sensitivity"))
+    throw std::invalid_argument(prefix +
+                                "expected ON:F1-F2:DB with ON q (|Q|) or sensitivity "
+                                "(|1 - z^-m Q|), e.g. q:11000-13200:-50");
+  try {
+    return filters::parse_frequency_bound(on + "-band" + text.substr(colon));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(prefix + e.what());
+  }
+}
+
 std::vector<FrequencyBound> parse_constraints_csv(std::istream& in, const std::string& source,
                                                   std::vector<std::string>& sources) {
   std::vector<FrequencyBound> out;

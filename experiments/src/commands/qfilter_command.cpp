@@ -7,7 +7,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <numbers>
 #include <sstream>
@@ -19,6 +18,8 @@
 
 #include "commands/commands.hpp"
 #include "commands/constraint_input.hpp"
+#include "commands/qfilter_arguments.hpp"
+#include "commands/qfilter_spec_file.hpp"
 #include "output/json_number.hpp"
 #include "qshape/filters/qdesign/closed_form.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
@@ -35,31 +36,6 @@ using filters::FrequencyBound;
 using filters::QFilterDesign;
 using filters::QFilterSpec;
 using filters::QFilterStatus;
-
-struct QFilterArguments {
-  double fs = 0.0;
-  double f0 = 0.0;
-  double bw = std::numeric_limits<double>::quiet_NaN();
-  double alpha = std::numeric_limits<double>::quiet_NaN();
-  int m = 0;
-  int nk = -1;
-  std::vector<std::string> constraints;  // "[KIND:]HZ:DB"
-  // Filled by make_spec: where each constraint of the spec came from, for error messages.
-  std::vector<std::string> constraint_sources;
-  std::string constraints_file;
-  std::string objective = "k";
-  std::string method = "optimal";
-  std::string backend = "structured";  // structured (reduced form) or generic (P form)
-  std::string direction;               // hkm, nt, or empty: QFilterDirection::automatic
-  std::string export_sdpa;
-  std::string export_form = "p";  // p or reduced
-  std::string verify = "auto";    // auto or full (VerificationLevel)
-  std::string frequency_response;
-  int points = 2000;
-  int search_nk = -1;  // >= 0: on infeasibility, search the smallest feasible nk up to this
-  bool json = false;
-  bool verbose = false;  // the engine's iteration log on stderr from the start
-};
 
 double notch_alpha(const QFilterArguments& args) {
   const bool has_bw = !std::isnan(args.bw), has_alpha = !std::isnan(args.alpha);
@@ -104,6 +80,9 @@ void require_design_memory(const QFilterSpec& spec, const filters::QFilterSolveO
 }
 
 QFilterSpec make_spec(QFilterArguments& args) {
+  if (std::isnan(args.fs)) throw std::invalid_argument("--fs: required (or fs in --spec)");
+  if (std::isnan(args.f0)) throw std::invalid_argument("--f0: required (or f0 in --spec)");
+  if (args.m < 0) throw std::invalid_argument("--m: required (or m in --spec)");
   if (!std::isfinite(args.f0)) throw std::invalid_argument("--f0: must be a finite frequency");
   const double alpha = notch_alpha(args);
   int nk = args.nk;
@@ -122,6 +101,14 @@ QFilterSpec make_spec(QFilterArguments& args) {
     constraints.push_back(parse_constraint_option(c));
     args.constraint_sources.push_back("--constraint '" + c + "'");
   }
+  for (const std::string& b : args.bands) {
+    constraints.push_back(parse_band_option(b));
+    args.constraint_sources.push_back("--band '" + b + "'");
+  }
+  // The --spec file's bounds (empty when the command line gives any).
+  constraints.insert(constraints.end(), args.file_bounds.begin(), args.file_bounds.end());
+  args.constraint_sources.insert(args.constraint_sources.end(), args.file_bound_sources.begin(),
+                                 args.file_bound_sources.end());
   if (!args.constraints_file.empty()) {
     const auto more = read_constraints_csv(args.constraints_file, args.constraint_sources);
     constraints.insert(constraints.end(), more.begin(), more.end());
@@ -201,19 +188,25 @@ void export_sdpa(const QFilterArguments& args, const QFilterSpec& spec) {
 nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smallest_nk) {
   const auto& v = d.verification;
   nlohmann::json constraints = nlohmann::json::array();
+  // A band bound adds "band_hz": [f1, f2]; its "hz" is where the band's peak was found.
+  auto with_band = [](nlohmann::json row, const filters::ConstraintCheck& c) {
+    if (c.band_hz) row["band_hz"] = {(*c.band_hz)[0], (*c.band_hz)[1]};
+    return row;
+  };
   for (const auto& c : v.constraints)
-    constraints.push_back({{"kind", c.kind},
-                           {"hz", c.hz},
-                           {"limit_db", c.limit_db},
-                           {"achieved_db", json_number(c.achieved_db)},
-                           {"check", std::string(filters::to_string(c.outcome))}});
+    constraints.push_back(with_band({{"kind", c.kind},
+                                     {"hz", c.hz},
+                                     {"limit_db", c.limit_db},
+                                     {"achieved_db", json_number(c.achieved_db)},
+                                     {"check", std::string(filters::to_string(c.outcome))}},
+                                    c));
   if (!filters::has_design(d.status))
     for (const auto& b : spec.bounds) {
       // The kind, hz and limit as the check reports them; no Q, so no achieved value.
       const filters::ConstraintCheck c =
           filters::check_bound(b, spec, filters::TransferFunction::gain(0.0, spec.sample_time()));
-      constraints.push_back(
-          {{"kind", c.kind}, {"hz", c.hz}, {"limit_db", c.limit_db}, {"achieved_db", nullptr}});
+      constraints.push_back(with_band(
+          {{"kind", c.kind}, {"hz", c.hz}, {"limit_db", c.limit_db}, {"achieved_db", nullptr}}, c));
     }
   nlohmann::json taps = nlohmann::json::array(), num = nlohmann::json::array(),
                  den = nlohmann::json::array();
@@ -287,10 +280,15 @@ void print_summary(const QFilterSpec& spec, const QFilterDesign& d, int smallest
             << "||1 - z^-m Q||_inf:         " << v.hinf_sensitivity_factor << " ("
             << std::setprecision(4) << db(v.hinf_sensitivity_factor) << " dB)\n";
   std::cout << "constraints:\n";
-  for (const auto& c : v.constraints)
-    std::cout << "  " << std::setw(11) << c.kind << std::setw(10) << c.hz << " Hz  limit "
+  for (const auto& c : v.constraints) {
+    std::cout << "  " << std::setw(16) << c.kind << std::setw(10) << c.hz << " Hz  limit "
               << std::setw(8) << c.limit_db << " dB  achieved " << std::setw(9) << c.achieved_db
-              << " dB  " << filters::to_string(c.outcome) << "\n";
+              << " dB  " << filters::to_string(c.outcome);
+    if (c.band_hz)
+      std::cout << "  (peak of the band " << filters::detail::format_bound_number((*c.band_hz)[0])
+                << "-" << filters::detail::format_bound_number((*c.band_hz)[1]) << " Hz)";
+    std::cout << "\n";
+  }
   std::cout << "taps: " << d.taps.size() << ", Q numerator degree " << d.q.numerator().degree()
             << ", denominator degree " << d.q.denominator().degree() << "\n";
   if (d.method == filters::QFilterMethod::optimal)
@@ -364,23 +362,46 @@ ExitCode run_qfilter(QFilterArguments args) {
   }
 }
 
+// A message "--fs: why" about a value the --spec file set names that file and line instead.
+ExitCode run_qfilter_naming_spec(const QFilterArguments& args) {
+  try {
+    return run_qfilter(args);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const std::size_t colon = what.find(": ");
+    const auto origin =
+        colon == std::string::npos ? args.origins.end() : args.origins.find(what.substr(0, colon));
+    if (origin == args.origins.end()) throw;
+    throw std::invalid_argument(origin->second + ": " + what.substr(colon + 2));
+  }
+}
+
 }  // namespace
 
 void register_qfilter_command(CLI::App& app, CommandContext& context) {
   auto* cmd = app.add_subcommand(
       "qfilter", "Design the optimal (paper Sec. 4) or closed-form band-pass Q filter");
   auto args = std::make_shared<QFilterArguments>();
-  cmd->add_option("--fs", args->fs, "Sample rate in Hz")->required();
-  cmd->add_option("--f0", args->f0, "Notch (Q pass-band) centre in Hz")->required();
+  // --fs, --f0 and --m are required, on the command line or in --spec (checked in make_spec).
+  cmd->add_option("--spec", args->spec_file,
+                  "TOML file of the fields below (fs, f0, bw, m, nk, ...: the long options' "
+                  "names, '-' -> '_') and [[bound]] tables { on = \"q\"|\"sensitivity\", hz = F "
+                  "| band_hz = [F1, F2], db = D }; options given here win over the file");
+  cmd->add_option("--fs", args->fs, "Sample rate in Hz (required)");
+  cmd->add_option("--f0", args->f0, "Notch (Q pass-band) centre in Hz (required)");
   auto* bw = cmd->add_option("--bw", args->bw, "Notch bandwidth in Hz (alpha = 1 - pi bw / fs)");
   auto* alpha = cmd->add_option("--alpha", args->alpha, "Notch pole radius alpha in [0, 1)");
   bw->excludes(alpha);
-  cmd->add_option("--m", args->m, "Delay m >= 0 (relative degree of the nominal plant)")
-      ->required();
+  cmd->add_option("--m", args->m, "Delay m >= 0 (relative degree of the nominal plant; required)");
   cmd->add_option("--nk", args->nk, "FIR order nk of K (required for --method optimal)");
   cmd->add_option("--constraint", args->constraints,
-                  "Frequency bound [KIND:]HZ:DB, KIND q (|Q|, the default) or sensitivity "
-                  "(|1 - z^-m Q|) (repeatable; default 0:-50 and fs/2:-50 on |Q|)");
+                  "Frequency bound KIND:HZ:DB or KIND:F1-F2:DB, KIND one of " +
+                      filters::frequency_bound_kinds() +
+                      " (q: |Q|, sensitivity: |1 - z^-m Q|, at a point or on the whole band); a "
+                      "bare HZ:DB is q:HZ:DB (repeatable; default 0:-50 and fs/2:-50 on |Q|)");
+  cmd->add_option("--band", args->bands,
+                  "Band bound ON:F1-F2:DB, ON q (|Q| <= DB on F1..F2 Hz) or sensitivity "
+                  "(|1 - z^-m Q| <= DB there), e.g. q:11000-13200:-50 (repeatable)");
   cmd->add_option("--constraints", args->constraints_file,
                   "CSV file of 'hz,db' (|Q|) or 'kind,hz,db' bounds");
   cmd->add_option("--objective", args->objective,
@@ -418,7 +439,16 @@ void register_qfilter_command(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--verbose", args->verbose,
                 "The solver's iteration log on stderr (without it: only for solves longer than "
                 "about a second, and not with --json)");
-  cmd->callback([args, &context]() { context.exit_code = run_qfilter(*args); });
+  cmd->callback([args, cmd, &context]() {
+    QFilterArguments a = *args;
+    if (!a.spec_file.empty())
+      apply_qfilter_spec_file(
+          [cmd](std::string_view option) {
+            return cmd->get_option(std::string(option))->count() > 0;
+          },
+          a);
+    context.exit_code = run_qfilter_naming_spec(a);
+  });
 }
 
 }  // namespace qshape::cli

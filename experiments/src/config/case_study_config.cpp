@@ -9,6 +9,7 @@
 
 #include <toml++/toml.h>
 
+#include "config/bound_table.hpp"
 #include "config/builtin_config.hpp"
 
 namespace qshape::experiments {
@@ -232,12 +233,13 @@ class ConfigReader {
   }
 
   // constraints.extra: each entry the text of parse_frequency_bound ("sensitivity:3000:-6",
-  // "q:500:-20", "500:-20") or a table { [kind = "q",] hz = ..., db = ... }, which is given to
-  // the same parser as "KIND:HZ:DB" so that both forms know the same kinds.
+  // "q:500:-20", "500:-20", "q-band:11000-13200:-50") or a bound table (config/bound_table.hpp:
+  // { on, hz | band_hz, db }, or the older { [kind,] hz, db }), read by the reader shared with
+  // `qshape qfilter --spec` and the sweep files.
   void extra_bounds(const toml::table& t) {
-    const std::string expected =
-        "\"[KIND:]HZ:DB\" or { kind = ..., hz = ..., db = ... } (KIND one of " +
-        filters::frequency_bound_kinds() + "; default q)";
+    const std::string expected = "\"[KIND:]HZ:DB\", \"KIND:F1-F2:DB\" or " + bound_table_form() +
+                                 " (KIND one of " + filters::frequency_bound_kinds() +
+                                 "; default q)";
     const toml::array* a = array(t, "constraints", "extra", "an array of " + expected);
     if (a == nullptr) return;
     forget_extra_bound_locations(config_);  // of the list this one replaces
@@ -246,45 +248,22 @@ class ConfigReader {
       const toml::node& e = *a->get(i);
       const std::string item = "constraints.extra[" + std::to_string(i) + "]";
       record(item, e);
-      std::string text;
-      if (e.is_string()) {
-        text = e.as_string()->get();
-      } else if (e.is_table()) {
-        text = bound_text(*e.as_table(), item);
-      } else {
-        fail(line_of(e), item, "expected " + expected);
+      if (e.is_table()) {
+        try {
+          bounds.push_back(read_bound_table(*e.as_table(), item));
+        } catch (const BoundTableError& error) {
+          fail(error.line(), error.key(), error.reason());
+        }
+        continue;
       }
+      if (!e.is_string()) fail(line_of(e), item, "expected " + expected);
       try {
-        bounds.push_back(filters::parse_frequency_bound(text));
+        bounds.push_back(filters::parse_frequency_bound(e.as_string()->get()));
       } catch (const std::invalid_argument& error) {
         fail(line_of(e), item, error.what() + (" (expected " + expected + ")"));
       }
     }
     config_.extra_bounds = std::move(bounds);
-  }
-
-  // A { [kind,] hz, db } table as "KIND:HZ:DB", numbers in their shortest exact text.
-  std::string bound_text(const toml::table& et, const std::string& item) {
-    check_keys(et, item, {"kind", "hz", "db"});
-    std::string kind = "q";
-    if (const toml::node* k = et.get("kind")) {
-      if (!k->is_string())
-        fail(line_of(*k), item + ".kind",
-             "expected a string, one of " + filters::frequency_bound_kinds());
-      kind = k->as_string()->get();
-      if (kind.find(':') != std::string::npos)
-        fail(line_of(*k), item + ".kind",
-             "expected one of " + filters::frequency_bound_kinds() + ", got '" + kind + "'");
-    }
-    double hz = 0.0;
-    double db = 0.0;
-    const bool saved = require_all_;
-    require_all_ = true;  // hz and db are needed in every entry
-    number(et, item, "hz", non_negative, "a frequency >= 0 (Hz)", hz);
-    number(et, item, "db", any, "a number (dB)", db);
-    require_all_ = saved;
-    return kind + ":" + filters::detail::format_bound_number(hz) + ":" +
-           filters::detail::format_bound_number(db);
   }
 
   void read_weights(const toml::table& t) {

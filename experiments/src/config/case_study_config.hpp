@@ -72,7 +72,8 @@ struct CaseStudyConfig {
   double dc_db = 0.0;
   double nyquist_db = 0.0;
   double other_center_db = 0.0;  // |Q_i| bound at the other channel's centre
-  // constraints.extra: bounds of every kind, "KIND:HZ:DB" text or { [kind,] hz, db } tables.
+  // constraints.extra: bounds of every kind, as text ("KIND:HZ:DB", "KIND:F1-F2:DB") or as
+  // tables { on, hz | band_hz, db } (config/bound_table.hpp; the older { [kind,] hz, db } too).
   std::vector<filters::FrequencyBound> extra_bounds;
   // [weights]
   double weight_scale = 0.0;

@@ -1,7 +1,9 @@
 #pragma once
 // The sweep parameter `constraints` of both bases: extra frequency bounds as a list whose entries
 // are [hz, db] pairs (|Q| bounds, "q:HZ:DB") or the text of filters::parse_frequency_bound
-// ("sensitivity:3000:-6"), mixed freely.
+// ("sensitivity:3000:-6", "q-band:11000-13200:-50"), mixed freely. A bound table in the sweep
+// file ({ on, hz | band_hz, db }) reaches here as that text: the sweep reader converts it with
+// the shared table reader (config/bound_table.hpp).
 #include <string>
 #include <string_view>
 #include <vector>

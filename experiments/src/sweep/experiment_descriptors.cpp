@@ -23,9 +23,10 @@ nlohmann::json qfilter_default_parameters() {
           {"nk", 32},
           {"dc_db", -50.0},
           {"nyquist_db", -50.0},
-          {"constraints", nlohmann::json::array()},  // extra [[hz, db], "KIND:HZ:DB", ...]
-          {"objective", "k"},                        // "k" or "sensitivity"
-          {"method", "optimal"},                     // "optimal" or "chen-tomizuka"
+          {"constraints",
+           nlohmann::json::array()},  // extra [[hz, db], "KIND:HZ:DB", {on, band_hz, db}]
+          {"objective", "k"},         // "k" or "sensitivity"
+          {"method", "optimal"},      // "optimal" or "chen-tomizuka"
           {"grid_points", 2000}};
 }
 

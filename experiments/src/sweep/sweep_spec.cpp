@@ -11,6 +11,8 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "config/bound_table.hpp"
+
 namespace qshape::experiments {
 namespace {
 
@@ -20,7 +22,11 @@ namespace {
       fmt::format("{}:{}: key '{}': {}", source, where.begin.line, key, what));
 }
 
-nlohmann::json to_json(const toml::node& node, std::string_view source, std::string_view key) {
+// A TOML value as JSON. With `bounds` (the parameter `constraints`), a table in a list is a bound
+// table (config/bound_table.hpp) and becomes its text "KIND:HZ:DB" / "KIND:F1-F2:DB", which the
+// bases read with parse_frequency_bound (sweep/bound_parameter.hpp).
+nlohmann::json to_json(const toml::node& node, std::string_view source, std::string_view key,
+                       bool bounds = false) {
   if (auto v = node.as_integer()) return v->get();
   if (auto v = node.as_floating_point()) {
     if (!std::isfinite(v->get())) fail(source, node.source(), key, "must be a finite number");
@@ -30,10 +36,30 @@ nlohmann::json to_json(const toml::node& node, std::string_view source, std::str
   if (auto v = node.as_string()) return v->get();
   if (auto arr = node.as_array()) {
     nlohmann::json out = nlohmann::json::array();
-    for (const auto& element : *arr) out.push_back(to_json(element, source, key));
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      const toml::node& element = *arr->get(i);
+      if (bounds && element.is_table()) {
+        const std::string item = fmt::format("{}[{}]", key, i);
+        try {
+          out.push_back(filters::to_string(read_bound_table(*element.as_table(), item)));
+        } catch (const BoundTableError& e) {
+          throw std::invalid_argument(
+              fmt::format("{}:{}: key '{}': {}", source, e.line(), e.key(), e.reason()));
+        }
+        continue;
+      }
+      out.push_back(to_json(element, source, key, bounds));
+    }
     return out;
   }
-  fail(source, node.source(), key, "expected a number, string, boolean or array");
+  fail(source, node.source(), key,
+       bounds ? "expected a list of bounds ([hz, db], \"KIND:HZ:DB\" or " + bound_table_form() + ")"
+              : std::string("expected a number, string, boolean or array"));
+}
+
+// The parameter whose values are lists of frequency bounds (both bases).
+bool is_bounds_parameter(std::string_view name) {
+  return name == "constraints";
 }
 
 double number(const toml::node& node, std::string_view source, std::string_view key) {
@@ -188,7 +214,7 @@ SweepSpec parse_sweep_spec(std::string_view text, std::string_view source_name,
       if (!descriptor.default_parameters.contains(key))
         fail(source, v.source(), "parameters." + key,
              "unknown parameter of base '" + spec.base + "'");
-      auto value = to_json(v, source, "parameters." + key);
+      auto value = to_json(v, source, "parameters." + key, is_bounds_parameter(key));
       if (!same_kind(value, descriptor.default_parameters[key]))
         fail(source, v.source(), "parameters." + key,
              "wrong type (expected " + std::string(descriptor.default_parameters[key].type_name()) +
@@ -206,7 +232,12 @@ SweepSpec parse_sweep_spec(std::string_view text, std::string_view source_name,
         fail(source, v.source(), key, "unknown axis: not a parameter of base '" + spec.base + "'");
       SweepAxis axis{name, {}, static_cast<int>(v.source().begin.line)};
       if (const auto* arr = v.as_array()) {
-        for (const auto& element : *arr) axis.values.push_back(to_json(element, source, key));
+        // A bound table in an axis value is named by both indices: axes.constraints[1][0].
+        for (std::size_t j = 0; j < arr->size(); ++j)
+          axis.values.push_back(
+              is_bounds_parameter(name)
+                  ? to_json(*arr->get(j), source, fmt::format("{}[{}]", key, j), true)
+                  : to_json(*arr->get(j), source, key));
       } else if (const auto* tbl = v.as_table()) {
         axis.values = range_values(*tbl, source, key);
       } else {
