@@ -97,3 +97,67 @@ def test_bad_input_names_the_argument(changes, name):
     args.update(changes)
     with pytest.raises(ValueError, match=rf"^{name}"):
         qshape.design_qfilter(**args)
+
+
+# Band bounds: ("q" | "sensitivity", (f1, f2), db) tuples are the kinds "q-band" and
+# "sensitivity-band" of the text form; the closed-form Q (no solve) carries their checks.
+BAND_FORMS = [
+    (("q", (11000.0, 13200.0), -50.0), "q-band:11000-13200:-50", "q-band"),
+    (("sensitivity", [100.0, 2000.5], 6), "sensitivity-band:100-2000.5:6", "sensitivity-band"),
+]
+
+
+@pytest.mark.parametrize("band, text, kind", BAND_FORMS)
+def test_band_tuple_is_the_band_text(band, text, kind):
+    by_tuple = qshape.design_qfilter(**PAPER, method="closed-form", bounds=[(0.0, -50.0), band])
+    by_text = qshape.design_qfilter(**PAPER, method="closed-form", bounds=[(0.0, -50.0), text])
+    row = by_tuple["constraints"][1]
+    assert row == by_text["constraints"][1]
+    assert row["kind"] == kind
+    assert row["band_hz"] == [float(band[1][0]), float(band[1][1])]
+    assert row["limit_db"] == float(band[2])
+    assert "band_hz" not in by_tuple["constraints"][0]
+    # The reported peak, against scipy on a dense grid of the band: no lower than any grid
+    # value, and attained in the band (its frequency inside, its value the response there).
+    f1, f2 = band[1]
+    hz = np.linspace(f1, f2, 20001)
+    _, q = scipy.signal.freqz(by_tuple["q_num"], by_tuple["q_den"], worN=hz, fs=26400.0)
+    if kind == "q-band":
+        magnitude = np.abs(q)
+    else:
+        magnitude = np.abs(1 - np.exp(-2j * np.pi * hz / 26400.0 * by_tuple["m"]) * q)
+    grid_peak_db = 20 * np.log10(magnitude.max())
+    assert row["achieved_db"] >= grid_peak_db - 1e-9
+    assert row["achieved_db"] <= grid_peak_db + 1e-3
+    assert f1 * (1 - 1e-12) <= row["hz"] <= f2 * (1 + 1e-12)
+
+
+def test_band_tuple_design_matches_command_line_band(qshape_cli):
+    band = ("q", (11000.0, 13200.0), -50.0)
+    design = qshape.design_qfilter(**PAPER, nk=8, bounds=[(0.0, -50.0), band])
+    cli = json.loads(subprocess.run(
+        [qshape_cli, "qfilter", "--fs", "26400", "--f0", "1000", "--bw", "400", "--m", "2",
+         "--nk", "8", "--constraint", "0:-50", "--band", "q:11000-13200:-50", "--json"],
+        check=True, capture_output=True, text=True).stdout)
+    assert design["status"] == cli["status"] == "optimal"
+    assert abs(design["gamma"] - cli["gamma"]) <= 1e-12 * cli["gamma"]
+    assert design["constraints"][1]["band_hz"] == cli["constraints"][1]["band_hz"] == [
+        11000.0, 13200.0]
+
+
+@pytest.mark.parametrize("bound, message", [
+    (("x", (1.0, 2.0), -50.0), r"^bounds\[1\]\[0\]: expected \"q\""),
+    ((3, (1.0, 2.0), -50.0), r"^bounds\[1\]\[0\]"),
+    (("q", (1.0,), -50.0), r"^bounds\[1\]\[1\]: expected the band"),
+    (("q", "1-2", -50.0), r"^bounds\[1\]\[1\]"),
+    (("q", (1.0, float("nan")), -50.0), r"^bounds\[1\] f2"),
+    (("q", (1.0, 2.0), "x"), r"^bounds\[1\] db"),
+    (("q", (13000.0, 12000.0), -50.0), r"^bounds\[1\].*empty"),
+    (("q", (500.0, 500.0), -50.0), r"^bounds\[1\].*empty"),
+    (("sensitivity", (11000.0, 14000.0), -6.0), r"^bounds\[1\].*high_hz.*outside"),
+    (("q", (1.0, 2.0), -50.0, 4), r"^bounds\[1\]: expected a pair"),
+    ("q-band:1:2", r"^bounds\[1\]: band: '1' is not F1-F2"),
+])
+def test_bad_band_bounds_name_the_argument(bound, message):
+    with pytest.raises(ValueError, match=message):
+        qshape.design_qfilter(**PAPER, method="closed-form", bounds=[(0.0, -50.0), bound])

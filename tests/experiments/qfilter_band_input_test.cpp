@@ -50,7 +50,7 @@ const std::string kBandInputPaper = "fs = 26400.0\nf0 = 1000.0\nbw = 400.0\nm = 
 
 }  // namespace
 
-TEST_CASE("--band ON:F1-F2:DB is the band kind's text", "[cli][qfilter][band]") {
+TEST_CASE("qfilter --band ON:F1-F2:DB is the band kind's text", "[cli][qfilter][band]") {
   CHECK(band_input_same(qshape::cli::parse_band_option("q:11000-13200:-50"),
                         qf::parse_frequency_bound("q-band:11000-13200:-50")));
   CHECK(band_input_same(qshape::cli::parse_band_option("sensitivity:100.5-2e3:-6"),
