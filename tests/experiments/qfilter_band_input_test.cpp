@@ -17,9 +17,10 @@
 #include "qshape/filters/qdesign/frequency_bound.hpp"
 #include "test_data.hpp"
 
+namespace qf = qshape::filters;  // as in config_test.cpp (one unity batch may hold both)
+
 namespace {
 
-namespace qf = qshape::filters;
 using qshape::cli::QFilterArguments;
 
 // Two bounds are the same when their kind and text (every number, shortest exact) agree.

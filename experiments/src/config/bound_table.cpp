@@ -27,7 +27,7 @@ double bound_table_number(const toml::node& n, const std::string& key, const cha
   return v;
 }
 
-std::string lower_case(std::string s) {
+std::string bound_table_lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
 }
@@ -40,7 +40,7 @@ std::string bound_table_kind(const toml::table& t, const std::string& item) {
     throw BoundTableError(bound_table_line(*kind), item + ".kind",
                           "give 'on' or the older 'kind', not both");
   if (on != nullptr) {
-    const std::string value = on->is_string() ? lower_case(on->as_string()->get()) : "";
+    const std::string value = on->is_string() ? bound_table_lower(on->as_string()->get()) : "";
     if (value != "q" && value != "sensitivity")
       throw BoundTableError(bound_table_line(*on), item + ".on",
                             "expected \"q\" (|Q|) or \"sensitivity\" (|1 - z^-m Q|)");
@@ -55,7 +55,7 @@ std::string bound_table_kind(const toml::table& t, const std::string& item) {
       throw BoundTableError(
           bound_table_line(*kind), item + ".kind",
           "expected one of " + filters::frequency_bound_kinds() + ", got '" + value + "'");
-    return lower_case(value);
+    return bound_table_lower(value);
   }
   return "q";
 }
