@@ -110,14 +110,14 @@ if(QSHAPE_BUILD_EXPERIMENTS)
   # The run configs of `qshape run` (constraints.extra: the bounds' parser and validate_bound
   # from qshape_filters; the constraints fuzzer below instruments the parser).
   qshape_add_fuzzer(run_config SOURCES experiments/src/config/case_study_config.cpp
-                    LIBRARIES qshape_filters)
+                    experiments/src/config/bound_table.cpp LIBRARIES qshape_filters)
   # The sweep files of `qshape sweep`, with the real base experiments' descriptors.
   qshape_add_fuzzer(
     sweep_file
     SOURCES experiments/src/sweep/sweep_spec.cpp experiments/src/sweep/sweep_points.cpp
             experiments/src/sweep/experiment_descriptors.cpp
             experiments/src/sweep/run_parameters.cpp experiments/src/sweep/bound_parameter.cpp
-            experiments/src/config/case_study_config.cpp
+            experiments/src/config/case_study_config.cpp experiments/src/config/bound_table.cpp
     LIBRARIES fmt::fmt qshape_filters)
   # The frequency bounds of `qshape qfilter`: --constraint [KIND:]HZ:DB and the CSV of
   # --constraints, with the kinds' parser (filters/src/qdesign/frequency_bound_text.cpp).

@@ -1,5 +1,6 @@
-// libFuzzer target for the |Q| bounds of `qshape qfilter`. The first byte picks the input: even,
-// the CSV of --constraints; odd, one --constraint HZ:DB value. Contract (fuzz_contract.hpp):
+// libFuzzer target for the frequency bounds of `qshape qfilter`. The first byte picks the input:
+// even, the CSV of --constraints; 1 mod 4, one --constraint value (KIND:HZ:DB, KIND:F1-F2:DB);
+// 3 mod 4, one --band ON:F1-F2:DB value. Contract (fuzz_contract.hpp):
 // accepted bounds are finite, each CSV bound with its "--constraints FILE:LINE" source; a
 // rejected input throws std::invalid_argument naming "FILE:LINE: " (or the file, for a file
 // without bounds) or the option.
@@ -26,7 +27,12 @@ constexpr std::string_view kSource = "fuzz-bounds.csv";
 void check_bound(const qshape::filters::FrequencyBound& b) {
   std::visit(
       [](const auto& c) {
-        require_finite(c.hz, "hz");
+        if constexpr (requires { c.hz; }) {
+          require_finite(c.hz, "hz");
+        } else {
+          require_finite(c.low_hz, "low_hz");
+          require_finite(c.high_hz, "high_hz");
+        }
         require_finite(c.limit_db, "db");
       },
       b);
@@ -53,12 +59,14 @@ void run_csv(const std::string& text) {
 }
 
 // A command-line argument ends at its first NUL.
-void run_option(std::string text) {
+void run_option(std::string text, bool band) {
   text.resize(std::min(text.size(), text.find('\0')));
   try {
-    check_bound(qshape::cli::parse_constraint_option(text));
+    check_bound(band ? qshape::cli::parse_band_option(text)
+                     : qshape::cli::parse_constraint_option(text));
   } catch (const std::invalid_argument& e) {
-    if (std::string_view(e.what()).rfind("--constraint '" + text + "'", 0) != 0)
+    const std::string option = band ? "--band '" : "--constraint '";
+    if (std::string_view(e.what()).rfind(option + text + "'", 0) != 0)
       violation("message does not name the option", e.what());
   }
 }
@@ -72,7 +80,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (data[0] % 2 == 0)
       run_csv(text);
     else
-      run_option(text);
+      run_option(text, data[0] % 4 == 3);
   } catch (const std::exception& e) {
     violation("not std::invalid_argument", e.what());
   } catch (...) {
