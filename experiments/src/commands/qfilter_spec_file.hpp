@@ -16,7 +16,8 @@
 //     db = -50.0
 //
 // Bounds may also be `constraint = ["q:0:-50", ...]`, `band = ["q:11000-13200:-50", ...]` and
-// `constraints = "FILE.csv"`, as the options. An option given on the command line wins over its
+// `constraints = "FILE.csv"`, as the options (file names relative to the working directory, as
+// on the command line). An option given on the command line wins over its
 // key; any bound option given there (--constraint, --band, --constraints) replaces all the file's
 // bounds. Errors throw std::invalid_argument as "FILE:LINE: KEY: what", KEY like "bound[2].db"
 // (entries counted from 0).
