@@ -118,7 +118,10 @@ def design(qshape, fs, q, extra_texts, other_hz, dbs, where):
         bounds.append(f"q:{other_hz!r}:{dbs[2]!r}")
     for b in bounds:
         cmd += ["--constraint", b]
-    res = subprocess.run(cmd, capture_output=True, text=True)
+    try:
+        res = subprocess.run(cmd, capture_output=True, text=True)
+    except OSError as e:
+        fail(f"cannot run {qshape!r} ({e}); set QSHAPE or --qshape to a qshape binary")
     if res.returncode != 0:
         fail(f"{where}: {' '.join(cmd)} exited with {res.returncode}: {res.stderr.strip()}")
     out = json.loads(res.stdout)
