@@ -20,13 +20,13 @@ using qshape::testing::CsdpOutcome;
 
 namespace {
 
-struct BandCase {
+struct BandTestCase {
   std::string name;
   QFilterSpec spec;
 };
 
-QFilterSpec paper_notch(double f0, double bw, int m, int nk, std::vector<FrequencyBound> bounds,
-                        QFilterObjective objective = QFilterObjective::k_hinf) {
+QFilterSpec band_spec(double f0, double bw, int m, int nk, std::vector<FrequencyBound> bounds,
+                      QFilterObjective objective = QFilterObjective::k_hinf) {
   QFilterSpec s = QFilterSpec::paper_notch_bandwidth(26400.0, f0, bw, m, nk);
   s.bounds = std::move(bounds);
   s.objective = objective;
@@ -37,25 +37,25 @@ QFilterSpec paper_notch(double f0, double bw, int m, int nk, std::vector<Frequen
 // band, m 1 and 2. (Two bands at -40 dB or lower, one of them from DC, and the sensitivity
 // objective with a band in the reduced form, end in numerical_error or almost_optimal today: the
 // engine's endgame, not the formulation, which CSDP solves.)
-std::vector<BandCase> band_cases() {
+std::vector<BandTestCase> band_test_cases() {
   return {
       {"paper, |Q| band to Nyquist",
-       paper_notch(1000, 400, 2, 12, {QPointBound{0, -50}, QBandBound{11000, 13200, -50}})},
+       band_spec(1000, 400, 2, 12, {QPointBound{0, -50}, QBandBound{11000, 13200, -50}})},
       {"m 1, |Q| band from DC",
-       paper_notch(2000, 600, 1, 10, {QBandBound{0, 400, -30}, QPointBound{13200, -50}})},
+       band_spec(2000, 600, 1, 10, {QBandBound{0, 400, -30}, QPointBound{13200, -50}})},
       {"interior |Q| band",
-       paper_notch(3000, 600, 1, 12,
-                   {QPointBound{0, -50}, QBandBound{7000, 9000, -30}, QPointBound{13200, -50}})},
-      {"sensitivity band", paper_notch(1000, 400, 2, 12,
-                                       {QPointBound{0, -50}, QPointBound{13200, -50},
-                                        SensitivityBandBound{3000, 8000, 0.3}})},
+       band_spec(3000, 600, 1, 12,
+                 {QPointBound{0, -50}, QBandBound{7000, 9000, -30}, QPointBound{13200, -50}})},
+      {"sensitivity band", band_spec(1000, 400, 2, 12,
+                                     {QPointBound{0, -50}, QPointBound{13200, -50},
+                                      SensitivityBandBound{3000, 8000, 0.3}})},
   };
 }
 
 // The bounded magnitude at w from the taps alone: |E / A_nf| with E = A_nf - B_nf K (|Q|) or
 // B_nf K (|1 - z^-m Q|), by Horner in z^-1 = e^{-jw}.
-double bounded_magnitude(const QFilterSpec& spec, const Eigen::VectorXd& taps, bool sensitivity,
-                         double w) {
+double band_bounded_magnitude(const QFilterSpec& spec, const Eigen::VectorXd& taps,
+                              bool sensitivity, double w) {
   const std::complex<double> z = std::polar(1.0, -w);
   auto horner = [&](auto coefficient, int size) {
     std::complex<double> v = 0.0;
@@ -72,20 +72,20 @@ double bounded_magnitude(const QFilterSpec& spec, const Eigen::VectorXd& taps, b
 }
 
 // max over 2^18 + 1 equally spaced points of the band.
-double grid_maximum(const QFilterSpec& spec, const Eigen::VectorXd& taps, bool sensitivity,
-                    double low_hz, double high_hz) {
+double band_grid_maximum(const QFilterSpec& spec, const Eigen::VectorXd& taps, bool sensitivity,
+                         double low_hz, double high_hz) {
   constexpr int kPoints = 1 << 18;
   const double w1 = 2 * std::numbers::pi * low_hz / spec.sample_rate_hz;
   const double w2 = 2 * std::numbers::pi * high_hz / spec.sample_rate_hz;
   double peak = 0.0;
   for (int i = 0; i <= kPoints; ++i)
-    peak = std::max(
-        peak, bounded_magnitude(spec, taps, sensitivity, w1 + (w2 - w1) * double(i) / kPoints));
+    peak = std::max(peak, band_bounded_magnitude(spec, taps, sensitivity,
+                                                 w1 + (w2 - w1) * double(i) / kPoints));
   return peak;
 }
 
 // The relaxation: each band replaced by 64 (L + 1) point bounds of its kind, L the degree of E.
-QFilterSpec gridded(const QFilterSpec& spec) {
+QFilterSpec point_relaxation(const QFilterSpec& spec) {
   QFilterSpec out = spec;
   out.bounds.clear();
   const int points = 64 * int(spec.notch_numerator.size() + spec.fir_order);
@@ -112,7 +112,7 @@ QFilterSpec gridded(const QFilterSpec& spec) {
   return out;
 }
 
-QFilterSolveOptions formulation(QFilterFormulation f) {
+QFilterSolveOptions options_for(QFilterFormulation f) {
   QFilterSolveOptions options;
   options.formulation = f;
   return options;
@@ -121,12 +121,12 @@ QFilterSolveOptions formulation(QFilterFormulation f) {
 }  // namespace
 
 TEST_CASE("band bounds hold on a 2^18-point grid and both formulations agree", "[qfilter][band]") {
-  for (const BandCase& c : band_cases()) {
+  for (const BandTestCase& c : band_test_cases()) {
     INFO(c.name);
     const QFilterDesign reduced =
-        design_optimal_qfilter(c.spec, formulation(QFilterFormulation::reduced));
+        design_optimal_qfilter(c.spec, options_for(QFilterFormulation::reduced));
     const QFilterDesign p_form =
-        design_optimal_qfilter(c.spec, formulation(QFilterFormulation::p_form));
+        design_optimal_qfilter(c.spec, options_for(QFilterFormulation::p_form));
     INFO(reduced.message);
     INFO(p_form.message);
     REQUIRE(reduced.status == QFilterStatus::optimal);
@@ -144,7 +144,7 @@ TEST_CASE("band bounds hold on a 2^18-point grid and both formulations agree", "
         if (q == nullptr && s == nullptr) continue;
         const double low = q ? q->low_hz : s->low_hz, high = q ? q->high_hz : s->high_hz;
         const double limit = q ? q->limit() : s->limit();
-        const double peak = grid_maximum(c.spec, d->taps, s != nullptr, low, high);
+        const double peak = band_grid_maximum(c.spec, d->taps, s != nullptr, low, high);
         INFO(describe(bound));
         std::printf("    %s: 2^18-point peak %+.2e relative to the bound, %s\n",
                     describe(bound).c_str(), peak / limit - 1.0,
@@ -159,11 +159,11 @@ TEST_CASE("a band bound costs at most 1e-4 of gamma over its 64 (L + 1)-point re
   // The relaxation by CSDP on the P form's SDPA export: our engine ends the sensitivity band's
   // point list almost_optimal (its endgame), and CSDP is an independent route besides.
   if (!qshape::testing::require_csdp()) return;
-  for (const BandCase& c : band_cases()) {
+  for (const BandTestCase& c : band_test_cases()) {
     INFO(c.name);
     const QFilterDesign band = design_optimal_qfilter(c.spec, QFilterSolveOptions{});
     REQUIRE(band.status == QFilterStatus::optimal);
-    const QFilterSpec relaxed = gridded(c.spec);
+    const QFilterSpec relaxed = point_relaxation(c.spec);
     const QFilterConicProblem exported = build_qfilter_sdpa_problem(relaxed);
     const auto r = qshape::testing::run_csdp(exported.problem);
     REQUIRE(r.outcome == CsdpOutcome::solved);
@@ -178,7 +178,7 @@ TEST_CASE("a band bound costs at most 1e-4 of gamma over its 64 (L + 1)-point re
 
 TEST_CASE("band designs agree with CSDP on the P form's SDPA export", "[qfilter][band][csdp]") {
   if (!qshape::testing::require_csdp()) return;
-  for (const BandCase& c : band_cases()) {
+  for (const BandTestCase& c : band_test_cases()) {
     INFO(c.name);
     const QFilterConicProblem exported = build_qfilter_sdpa_problem(c.spec);
     const auto r = qshape::testing::run_csdp(exported.problem);
@@ -197,12 +197,12 @@ TEST_CASE("a band that five taps cannot meet is infeasible, with a certificate",
           "[qfilter][band]") {
   // -80 dB from 8 kHz to Nyquist with nk 4 and m 2 (three free taps); with nk 12 the same band is
   // met (checked), so the certificate is about the taps, not the band.
-  QFilterSpec spec = paper_notch(1000, 400, 2, 4, {QBandBound{8000, 13200, -80}});
+  QFilterSpec spec = band_spec(1000, 400, 2, 4, {QBandBound{8000, 13200, -80}});
   QFilterSpec wider = spec;
   wider.fir_order = 12;
   CHECK(has_design(design_optimal_qfilter(wider, QFilterSolveOptions{}).status));
   for (QFilterFormulation f : {QFilterFormulation::reduced, QFilterFormulation::p_form}) {
-    const QFilterDesign d = design_optimal_qfilter(spec, formulation(f));
+    const QFilterDesign d = design_optimal_qfilter(spec, options_for(f));
     INFO(d.message);
     CHECK((d.status == QFilterStatus::infeasible || d.status == QFilterStatus::almost_infeasible));
     CHECK_THAT(d.message, Catch::Matchers::Contains("|Q| <= -80 dB on 8000-13200 Hz"));
@@ -213,13 +213,13 @@ TEST_CASE("a |Q| band over the notch centre is infeasible at every nk, without a
           "[qfilter][band]") {
   // 1 - z^-m Q = F_nf K vanishes at f0 = 1 kHz, so |Q(f0)| = 1 for every K (checked below on the
   // design without the band); CSDP certifies the nk 12 problem infeasible as well.
-  QFilterSpec spec = paper_notch(1000, 400, 2, 12, {QPointBound{0, -50}});
+  QFilterSpec spec = band_spec(1000, 400, 2, 12, {QPointBound{0, -50}});
   const QFilterDesign free = design_optimal_qfilter(spec, QFilterSolveOptions{});
   REQUIRE(free.status == QFilterStatus::optimal);
   CHECK(std::abs(std::abs(free.q.evaluate(2 * std::numbers::pi * 1000 / 26400.0)) - 1.0) <= 1e-9);
   spec.bounds.push_back(QBandBound{800, 1200, -20});
   for (QFilterFormulation f : {QFilterFormulation::reduced, QFilterFormulation::p_form}) {
-    const QFilterDesign d = design_optimal_qfilter(spec, formulation(f));
+    const QFilterDesign d = design_optimal_qfilter(spec, options_for(f));
     CHECK(d.status == QFilterStatus::infeasible);
     CHECK(d.iterations == 0);
     CHECK_THAT(d.message, Catch::Matchers::Contains("bounds[1] (|Q| <= -20 dB on 800-1200 Hz)") &&
@@ -235,7 +235,7 @@ TEST_CASE("a |Q| band over the notch centre is infeasible at every nk, without a
 
 TEST_CASE("band bounds: validation names the field, text forms round-trip", "[qfilter][band]") {
   using Catch::Matchers::Contains;
-  QFilterSpec spec = paper_notch(1000, 400, 2, 8, {QBandBound{2000, 1000, -40}});
+  QFilterSpec spec = band_spec(1000, 400, 2, 8, {QBandBound{2000, 1000, -40}});
   CHECK_THROWS_WITH(spec.validate(), Contains("bounds[0]") && Contains("is empty"));
   spec.bounds = {QBandBound{1000, 1000, -40}};
   CHECK_THROWS_WITH(spec.validate(), Contains("bounds[0]") && Contains("is empty"));

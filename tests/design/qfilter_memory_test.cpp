@@ -102,7 +102,10 @@ TEST_CASE("memory estimate: an upper bound of the measured peak memory, within a
       {"generic (P form)", "generic", with_formulation(QFilterFormulation::p_form), {24, 40}},
   };
   for (const Route& route : routes) {
-    const double baseline_kib = peak_rss_kib(qfilter_arguments(4, route.backend));
+    // The smaller of two baseline runs: one baseline came out 10 MiB high while other test
+    // processes ran beside it, which made the n_k 128 growth read as zero.
+    const double baseline_kib = std::min(peak_rss_kib(qfilter_arguments(4, route.backend)),
+                                         peak_rss_kib(qfilter_arguments(4, route.backend)));
     for (const int nk : route.nks) {
       const double peak_kib = peak_rss_kib(qfilter_arguments(nk, route.backend));
       const double measured = (peak_kib - baseline_kib) * 1024.0;
@@ -139,6 +142,14 @@ TEST_CASE("memory guard: a design above the limit is refused naming fir_order",
   REQUIRE_THROWS_WITH(
       design_optimal_qfilter(paper(512), with_formulation(QFilterFormulation::p_form)),
       Catch::Contains("for the P form"));
+  // A band bound takes the reduced form to a generic backend, with (L + 3)^2 more variables:
+  // n_k 512 needs terabytes there instead of the diagonal-sum route's 150 MiB.
+  QFilterSpec banded = paper(512);
+  banded.bounds.push_back(QBandBound{11000, 13200, -50});
+  CHECK(estimated_design_bytes(banded, QFilterSolveOptions{}) >
+        1000.0 * estimated_design_bytes(paper(512), QFilterSolveOptions{}));
+  REQUIRE_THROWS_WITH(design_optimal_qfilter(banded),
+                      Catch::Contains("for the reduced form on a generic backend"));
 }
 
 TEST_CASE("memory limit: an explicit limit is used as given", "[qfilter][memory]") {

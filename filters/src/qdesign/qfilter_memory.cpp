@@ -17,8 +17,9 @@ namespace {
 
 constexpr double kDoubleBytes = 8.0;
 
-bool uses_diagonal_sum_route(const QFilterSolveOptions& options) {
-  return options.formulation == QFilterFormulation::reduced &&
+// Band bounds take the reduced form off the diagonal-sum backend (qfilter_reduced_problem.hpp).
+bool uses_diagonal_sum_route(const QFilterSpec& spec, const QFilterSolveOptions& options) {
+  return options.formulation == QFilterFormulation::reduced && !has_bound_lmis(spec.bounds) &&
          (options.solver.backend == solver::BackendKind::automatic ||
           options.solver.backend == solver::BackendKind::diagonal_sum);
 }
@@ -66,11 +67,15 @@ double estimated_design_bytes(const QFilterSpec& spec, const QFilterSolveOptions
   // factor of Z, Lz' S Lz) and a second FFT spectrum for the cross-correlation: about 70 n^2
   // doubles measured against NT's 64 at n_k 128 and 256.
   const bool hkm = engine_options(options).psd_direction == solver::PsdDirection::hkm;
-  if (uses_diagonal_sum_route(options))
+  if (uses_diagonal_sum_route(spec, options))
     return kDoubleBytes * ((hkm ? 76.0 : 64.0) * n * n + 12.0 * p * n + 9.0 * p * p);
-  const double variables = options.formulation == QFilterFormulation::p_form
-                               ? fir_length * (fir_length - 1.0) / 2.0 + fir_length + 1.0
-                               : n * (n + 1.0) / 2.0;
+  double variables = options.formulation == QFilterFormulation::p_form
+                         ? fir_length * (fir_length - 1.0) / 2.0 + fir_length + 1.0
+                         : n * (n + 1.0) / 2.0;
+  // A band bound's Gram variables: (L_b + 1)(L_b + 2) / 2 + L_b (L_b + 1) / 2 with L_b, the
+  // degree of its FIR E, at most L + 2.
+  for (const FrequencyBound& bound : spec.bounds)
+    if (has_bound_lmis({bound})) variables += (fir_length + 3.0) * (fir_length + 3.0);
   return kDoubleBytes * (5.0 * variables * variables + 64.0 * n * n);
 }
 
@@ -84,10 +89,10 @@ void check_design_memory(const QFilterSpec& spec, const QFilterSolveOptions& opt
   const double needed = estimated_design_bytes(spec, options);
   const double limit = design_memory_limit_bytes(options);
   if (limit <= 0.0 || needed <= limit) return;
-  const char* route = uses_diagonal_sum_route(options) ? "the reduced form (diagonal-sum backend)"
-                      : options.formulation == QFilterFormulation::p_form
-                          ? "the P form"
-                          : "the reduced form on a generic backend";
+  const char* route =
+      uses_diagonal_sum_route(spec, options) ? "the reduced form (diagonal-sum backend)"
+      : options.formulation == QFilterFormulation::p_form ? "the P form"
+                                                          : "the reduced form on a generic backend";
   throw std::invalid_argument(fmt::format(
       "QFilterSpec.fir_order: n_k = {} needs about {} for {}, more than the memory limit of {} "
       "(QFilterSolveOptions::memory_limit_bytes; 0 means this machine's memory)",

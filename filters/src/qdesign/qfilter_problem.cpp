@@ -209,7 +209,8 @@ QFilterConicProblem build(const QFilterSpec& spec, Form form) {
       n > 0 && s.lmi_form == LmiForm::p_form_with_positivity ? int(names.constraint("P").cone) : -1;
   layout.first_magnitude_cone = int(out.problem.cones.size());
   for (const solver::ConstraintLocation& c : names.constraints)
-    if (c.name.rfind("bounds[", 0) == 0 && c.kind != solver::ConstraintKind::lmi) {
+    // "bounds[i][k]": the point cones (or their 2x2 LMIs); not the band LMIs "bounds[i].y1".
+    if (c.name.rfind("bounds[", 0) == 0 && c.name.find('.') == std::string::npos) {
       layout.first_magnitude_cone = int(c.cone);
       break;
     }

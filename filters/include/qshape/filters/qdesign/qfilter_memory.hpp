@@ -9,9 +9,11 @@
 //   reduced form, diagonal-sum backend (solver.backend automatic or diagonal_sum):
 //       8 (64 n^2 + 12 p n + 9 p^2): the Gram matrix (2L+1)^2, the FFT buffers about 6 L^2 and
 //       some 30 dense matrices of order n in the engine; measured peak 54 n^2 doubles at n_k 512;
-//   any other route (the P form, or the reduced form on a generic backend):
+//   any other route (the P form, or the reduced form on a generic backend, where band bounds
+//   also put it):
 //       8 (5 v^2 + 64 n^2) with v the number of variables (P form: L (L - 1) / 2 + L + 1; reduced:
-//       n (n + 1) / 2): the dense Schur complement or KKT matrix of order v and its factor;
+//       n (n + 1) / 2; plus (L + 3)^2 for each band bound's Gram matrices): the dense Schur
+//       complement or KKT matrix of order v and its factor;
 //       the peak RSS growth of qshape qfilter --backend generic is about 4.2 v^2 doubles at n_k 24
 //       and 40 (tests/design/qfilter_memory_test.cpp).
 #include <cstddef>
