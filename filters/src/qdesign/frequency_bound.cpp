@@ -27,8 +27,7 @@ BoundLmis bound_lmis(const FrequencyBound& bound, const QFilterSpec& spec) {
 }
 bool has_bound_lmis(const std::vector<FrequencyBound>& bounds) {
   for (const FrequencyBound& b : bounds)
-    if (std::holds_alternative<QBandBound>(b) || std::holds_alternative<SensitivityBandBound>(b))
-      return true;
+    if (std::visit([](const auto& k) { return k.owns_lmis; }, b)) return true;
   return false;
 }
 ConstraintCheck check_bound(const FrequencyBound& bound, const QFilterSpec& spec,

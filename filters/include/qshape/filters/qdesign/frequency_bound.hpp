@@ -2,11 +2,12 @@
 // Frequency specifications of a Q filter: the bounds a design must meet besides causality (15).
 //
 // Design: value semantics, a std::variant of plain kind structs. Each kind is a small aggregate
-// whose member functions own everything the kind means (its cones in terms of the taps, its check
-// after the design, its validation and its text form); the free functions below dispatch with
-// std::visit, and the FrequencyBoundKind concept makes a kind that forgets a member fail to
-// compile (checked in frequency_bound.cpp). Adding a kind = its struct here, one .cpp with its
-// members, one line in the variant and one line in the parser table (frequency_bound.cpp).
+// whose member functions own everything the kind means (its cones in terms of the taps, or its
+// LMIs in the taps and its own Gram variables; its check after the design, its validation and its
+// text form); the free functions below dispatch with std::visit, and the FrequencyBoundKind
+// concept makes a kind that forgets a member fail to compile (checked in frequency_bound.cpp).
+// Adding a kind = its struct here, one .cpp with its members, one line in the variant and one line
+// in the parser table (frequency_bound_text.cpp).
 #include <complex>
 #include <concepts>
 #include <string>
@@ -67,6 +68,7 @@ void parse_point_fields(const std::vector<std::string>& fields, std::string_view
 // circle |Q| = |z^-m Q| = |1 - F_nf K|, one SOC(3) affine in the taps. Text "q:HZ:DB" or "HZ:DB".
 struct QPointBound {
   static constexpr std::string_view kind = "q";
+  static constexpr bool owns_lmis = false;
   double hz = 0.0;
   double limit_db = 0.0;
 
@@ -90,6 +92,7 @@ struct QPointBound {
 // one SOC(3) affine in the taps. Text "sensitivity:HZ:DB".
 struct SensitivityPointBound {
   static constexpr std::string_view kind = "sensitivity";
+  static constexpr bool owns_lmis = false;
   double hz = 0.0;
   double limit_db = 0.0;
 
@@ -117,9 +120,11 @@ void parse_band_fields(const std::vector<std::string>& fields, std::string_view 
 // |Q(e^{jw})| <= 10^(limit_db/20) for every w in the band [2 pi low_hz / fs, 2 pi high_hz / fs],
 // exactly (not on a grid). With F_nf = B / A, z^-m Q = E / A, E = A - B K, so the bound is the
 // nonnegativity of eps^2 |A|^2 - |E|^2 on the band, a sums-of-squares condition with two Gram
-// matrices (band_gram_lmi.hpp). Text "q-band:F1-F2:DB".
+// matrices (filters/src/qdesign/band_gram_lmi.hpp). The LMIs bound |Q| by eps (1 - 1e-5) - 1e-8,
+// a margin for the engine's residuals (band_bounds.cpp). Text "q-band:F1-F2:DB".
 struct QBandBound {
   static constexpr std::string_view kind = "q-band";
+  static constexpr bool owns_lmis = true;
   double low_hz = 0.0;
   double high_hz = 0.0;
   double limit_db = 0.0;
@@ -141,9 +146,10 @@ struct QBandBound {
 };
 
 // |1 - z^-m Q(e^{jw})| = |B K / A| <= 10^(limit_db/20) on the whole band, the same
-// sums-of-squares condition with E = B K. Text "sensitivity-band:F1-F2:DB".
+// sums-of-squares condition (and margin) with E = B K. Text "sensitivity-band:F1-F2:DB".
 struct SensitivityBandBound {
   static constexpr std::string_view kind = "sensitivity-band";
+  static constexpr bool owns_lmis = true;
   double low_hz = 0.0;
   double high_hz = 0.0;
   double limit_db = 0.0;
@@ -173,6 +179,7 @@ concept FrequencyBoundKind = requires(const K& k, const QFilterSpec& spec,
   { K::kind } -> std::convertible_to<std::string_view>;
   { k.cones(spec) } -> std::same_as<std::vector<BoundCone>>;
   { k.lmis(spec) } -> std::same_as<BoundLmis>;
+  { K::owns_lmis } -> std::convertible_to<bool>;
   { k.check(spec, q) } -> std::same_as<ConstraintCheck>;
   { k.validate(fs, field) } -> std::same_as<void>;
   { k.to_string() } -> std::same_as<std::string>;
@@ -184,8 +191,8 @@ concept FrequencyBoundKind = requires(const K& k, const QFilterSpec& spec,
 std::string_view kind_of(const FrequencyBound& bound);
 std::vector<BoundCone> bound_cones(const FrequencyBound& bound, const QFilterSpec& spec);
 BoundLmis bound_lmis(const FrequencyBound& bound, const QFilterSpec& spec);
-// Whether any bound of the list owns LMIs (the band kinds): such a problem has no diagonal-sum
-// structure for the structured backend.
+// Whether any bound of the list owns LMIs (K::owns_lmis: the band kinds), without building them.
+// Such a problem has no diagonal-sum structure for the structured backend.
 bool has_bound_lmis(const std::vector<FrequencyBound>& bounds);
 ConstraintCheck check_bound(const FrequencyBound& bound, const QFilterSpec& spec,
                             const TransferFunction& q);
@@ -196,8 +203,8 @@ std::string describe(const FrequencyBound& bound);
 
 // The one text parser (command line, case-study configs, sweep files): "KIND:HZ:DB" with KIND
 // one of q, sensitivity, or "KIND:F1-F2:DB" with KIND one of q-band, sensitivity-band; a bare
-// "HZ:DB" means "q:HZ:DB". Throws std::invalid_argument saying what
-// is wrong (the caller prefixes the file and line or the field).
+// "HZ:DB" means "q:HZ:DB". Throws std::invalid_argument saying what is wrong (the caller
+// prefixes the file and line or the field).
 FrequencyBound parse_frequency_bound(std::string_view text);
 // The kinds the parser knows, for help texts: "q, sensitivity, q-band, sensitivity-band".
 std::string frequency_bound_kinds();

@@ -1,0 +1,102 @@
+// Band bounds against the point list they replace: the paper's notch Q filter (26.4 kHz, f0 1 kHz,
+// bw 400 Hz, m 2, -50 dB at DC) with |Q| <= -50 dB above 11 kHz given three ways, side by side in
+// each iteration (the routes alternate which goes first):
+//
+//   points     the point list of experiments/configs/paper.toml: 11, 12, 12.7 kHz and Nyquist
+//   one_band   q-band:11000-13200:-50
+//   two_bands  q-band:11000-12000:-50 and q-band:12000-13200:-50 (the same bound as two blocks)
+//
+// Counters per route: wall seconds per design (design_optimal_qfilter with its defaults: the
+// point list on the structured backend, the bands on a generic one), iterations, and the ratios
+// band / points. not_ok counts designs that were not optimal or failed a verification check.
+//
+// Example: qfilter_band_bench --nk 8,16,24,32 --benchmark_out=/tmp/band.json
+//          --benchmark_out_format=json
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <CLI/CLI.hpp>
+
+#include "qshape/filters/qdesign/qfilter_design.hpp"
+#include "support/benchmark_start.hpp"
+
+namespace qf = qshape::filters;
+
+namespace {
+
+qf::QFilterSpec band_bench_spec(int nk, std::vector<qf::FrequencyBound> extra) {
+  qf::QFilterSpec spec = qf::QFilterSpec::paper_notch_bandwidth(26400.0, 1000.0, 400.0, 2, nk);
+  spec.bounds = {qf::QPointBound{0.0, -50.0}};
+  for (qf::FrequencyBound& b : extra) spec.bounds.push_back(std::move(b));
+  return spec;
+}
+
+struct BandRoute {
+  const char* name;
+  qf::QFilterSpec spec;
+  double seconds = 0.0;
+  double iterations = 0.0;
+  int not_ok = 0;
+};
+
+void bench_band_routes(benchmark::State& state, int nk) {
+  std::vector<BandRoute> routes = {
+      {"points",
+       band_bench_spec(nk, {qf::QPointBound{11000.0, -50.0}, qf::QPointBound{12000.0, -50.0},
+                            qf::QPointBound{12700.0, -50.0}, qf::QPointBound{13200.0, -50.0}})},
+      {"one_band", band_bench_spec(nk, {qf::QBandBound{11000.0, 13200.0, -50.0}})},
+      {"two_bands", band_bench_spec(nk, {qf::QBandBound{11000.0, 12000.0, -50.0},
+                                         qf::QBandBound{12000.0, 13200.0, -50.0}})},
+  };
+  int round = 0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < routes.size(); ++k) {
+      BandRoute& r = routes[(k + static_cast<std::size_t>(round)) % routes.size()];
+      const auto start = std::chrono::steady_clock::now();
+      const qf::QFilterDesign d = qf::design_optimal_qfilter(r.spec, qf::QFilterSolveOptions{});
+      r.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      r.iterations += d.iterations;
+      r.not_ok += d.status != qf::QFilterStatus::optimal ||
+                  d.verification.overall() == qf::CheckOutcome::failed;
+    }
+    ++round;
+  }
+  const double n = static_cast<double>(round);
+  for (const BandRoute& r : routes) {
+    state.counters[std::string(r.name) + "_s"] = r.seconds / n;
+    state.counters[std::string(r.name) + "_iterations"] = r.iterations / n;
+    state.counters[std::string(r.name) + "_not_ok"] = r.not_ok;
+  }
+  state.counters["ratio_one_band_over_points"] = routes[1].seconds / routes[0].seconds;
+  state.counters["ratio_two_bands_over_points"] = routes[2].seconds / routes[0].seconds;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> nks = {8, 16, 24, 32};
+  int iterations = 2;
+  CLI::App app{"Band bounds against the point list they replace, side by side"};
+  app.allow_extras();  // --benchmark_* flags go to Google Benchmark
+  app.add_option("--nk", nks, "FIR orders n_k")->delimiter(',')->check(CLI::Range(2, 4096));
+  app.add_option("--iterations", iterations, "Rounds of the three designs per n_k")
+      ->check(CLI::Range(1, 1000));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  for (const int nk : nks)
+    benchmark::RegisterBenchmark(("qfilter_band/nk:" + std::to_string(nk)).c_str(),
+                                 bench_band_routes, nk)
+        ->Iterations(iterations)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  std::vector<std::string> rest = app.remaining();
+  if (!qshape::bench::start_benchmarks(argv[0], rest)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
