@@ -20,6 +20,7 @@
 #include "commands/constraint_input.hpp"
 #include "commands/qfilter_arguments.hpp"
 #include "commands/qfilter_spec_file.hpp"
+#include "output/decibels.hpp"
 #include "output/json_number.hpp"
 #include "qshape/filters/qdesign/closed_form.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
@@ -30,6 +31,8 @@
 
 namespace qshape::cli {
 namespace {
+
+using experiments::decibels;
 
 using experiments::json_number;
 using filters::FrequencyBound;
@@ -262,10 +265,6 @@ nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smal
   return out;
 }
 
-double db(double x) {
-  return 20.0 * std::log10(x);
-}
-
 void print_summary(const QFilterSpec& spec, const QFilterDesign& d, int smallest_nk) {
   std::cout << "qshape qfilter: " << filters::to_string(d.method) << ", fs " << spec.sample_rate_hz
             << " Hz, m = " << spec.delay << ", nk = " << spec.fir_order << "\n";
@@ -278,7 +277,7 @@ void print_summary(const QFilterSpec& spec, const QFilterDesign& d, int smallest
   if (std::isfinite(d.gamma)) std::cout << "gamma:                      " << d.gamma << "\n";
   std::cout << "||K||_inf:                  " << v.hinf_k << "\n"
             << "||1 - z^-m Q||_inf:         " << v.hinf_sensitivity_factor << " ("
-            << std::setprecision(4) << db(v.hinf_sensitivity_factor) << " dB)\n";
+            << std::setprecision(4) << decibels(v.hinf_sensitivity_factor) << " dB)\n";
   std::cout << "constraints:\n";
   for (const auto& c : v.constraints) {
     std::cout << "  " << std::setw(16) << c.kind << std::setw(10) << c.hz << " Hz  limit "
@@ -317,7 +316,7 @@ void write_frequency_response(const std::string& path, const QFilterSpec& spec,
   for (Eigen::Index i = 0; i < f.size(); ++i) {
     const double w = 2.0 * std::numbers::pi * f(i) / spec.sample_rate_hz;
     const std::complex<double> s = 1.0 - std::polar(1.0, -w * spec.delay) * q(i);
-    out << f(i) << "," << db(std::abs(q(i))) << "," << db(std::abs(s)) << "\n";
+    out << f(i) << "," << decibels(std::abs(q(i))) << "," << decibels(std::abs(s)) << "\n";
   }
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "output/decibels.hpp"
 #include "qshape/filters/qdesign/closed_form.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/qdesign/qfilter_solver_cache.hpp"
@@ -45,10 +46,6 @@ std::vector<FrequencyBound> constraints_of(const nlohmann::json& p, double fs) {
   const auto extra = frequency_bounds_of("constraints", p.at("constraints"));
   out.insert(out.end(), extra.begin(), extra.end());
   return out;
-}
-
-double db(double magnitude) {
-  return 20.0 * std::log10(magnitude);
 }
 
 // A worker's engine set-up, reused while its optimal points keep one problem shape.
@@ -132,8 +129,9 @@ class QFilterEvaluator final : public PointEvaluator {
         if (factor(i) > factor(peak)) peak = i;
       }
       const std::complex<double> d0 = std::polar(1.0, -2 * std::numbers::pi * f0 * ts * m);
-      all["depth_db"] = db(std::abs(1.0 - d0 * design.q.evaluate(2 * std::numbers::pi * f0 * ts)));
-      all["peak_db"] = db(factor(peak));
+      all["depth_db"] =
+          decibels(std::abs(1.0 - d0 * design.q.evaluate(2 * std::numbers::pi * f0 * ts)));
+      all["peak_db"] = decibels(factor(peak));
       all["peak_hz"] = f(peak);
       all["q_stable"] = design.q.is_stable();
       all["verification"] = std::string(filters::to_string(v.overall()));

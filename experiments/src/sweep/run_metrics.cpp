@@ -5,6 +5,7 @@
 #include <complex>
 #include <numbers>
 
+#include "output/decibels.hpp"
 #include "output/json_number.hpp"
 #include "qshape/filters/systems/frequency_response.hpp"
 
@@ -12,10 +13,6 @@ namespace qshape::experiments {
 namespace {
 
 using Json = nlohmann::json;
-
-double db(double magnitude) {
-  return 20.0 * std::log10(magnitude);
-}
 
 // The Q-design metrics of channel `prefix` ("q1"); `other_hz` > 0 when the other DDOB is enabled.
 void q_metrics(const std::string& prefix, const std::optional<filters::QFilterDesign>& design,
@@ -33,7 +30,7 @@ void q_metrics(const std::string& prefix, const std::optional<filters::QFilterDe
   out[prefix + "_db_nyquist"] = json_number(summary.db_nyquist);
   if (other_hz > 0.0)
     out[prefix + "_db_other_center"] = json_number(
-        db(std::abs(design->q.evaluate(2.0 * std::numbers::pi * other_hz * sample_time))));
+        decibels(std::abs(design->q.evaluate(2.0 * std::numbers::pi * other_hz * sample_time))));
   double margin = -INFINITY;
   for (const auto& c : design->verification.constraints)
     margin = std::max(margin, c.achieved_db - c.limit_db);
@@ -70,7 +67,7 @@ void amplification_metrics(const Eigen::VectorXd& f_hz, const Eigen::VectorXcd& 
     }
   }
   if (f_hz.size() > 0) {
-    out["peak_db"] = json_number(db(largest));
+    out["peak_db"] = json_number(decibels(largest));
     out["peak_hz"] = json_number(f_hz[peak]);
   }
 }
