@@ -2,7 +2,10 @@
 
 #include <cctype>
 #include <cmath>
+#include <optional>
 #include <string_view>
+
+#include "config/toml_number.hpp"
 
 namespace qshape::experiments {
 namespace {
@@ -13,14 +16,9 @@ int bound_table_line(const toml::node& n) {
 
 // A finite number (TOML integer or float) at `key`.
 double bound_table_number(const toml::node& n, const std::string& key, const char* expected) {
-  double v = 0.0;
-  if (n.is_floating_point()) {
-    v = n.as_floating_point()->get();
-  } else if (n.is_integer()) {
-    v = static_cast<double>(n.as_integer()->get());
-  } else {
-    throw BoundTableError(bound_table_line(n), key, std::string("expected ") + expected);
-  }
+  const std::optional<double> number = toml_number(n);
+  if (!number) throw BoundTableError(bound_table_line(n), key, std::string("expected ") + expected);
+  const double v = *number;
   if (!std::isfinite(v))
     throw BoundTableError(bound_table_line(n), key,
                           std::string("expected ") + expected + " (got a non-finite value)");

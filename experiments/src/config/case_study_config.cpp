@@ -4,6 +4,7 @@
 #include <fstream>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,6 +12,7 @@
 
 #include "config/bound_table.hpp"
 #include "config/builtin_config.hpp"
+#include "config/toml_number.hpp"
 
 namespace qshape::experiments {
 namespace {
@@ -95,14 +97,9 @@ class ConfigReader {
   }
 
   double as_number(const toml::node& n, const std::string& key, const std::string& expected) const {
-    double v = 0.0;
-    if (n.is_floating_point()) {
-      v = n.as_floating_point()->get();
-    } else if (n.is_integer()) {
-      v = static_cast<double>(n.as_integer()->get());
-    } else {
-      fail(line_of(n), key, "expected " + expected);
-    }
+    const std::optional<double> number = toml_number(n);
+    if (!number) fail(line_of(n), key, "expected " + expected);
+    const double v = *number;
     if (!std::isfinite(v))
       fail(line_of(n), key, "expected " + expected + " (got a non-finite value)");
     return v;
