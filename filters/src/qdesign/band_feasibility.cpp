@@ -1,6 +1,7 @@
 // The unit-circle zeros of B_nf against the |Q| bands; see band_feasibility.hpp.
 #include "qdesign/band_feasibility.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -24,6 +25,12 @@ std::optional<std::string> impossible_band(const QFilterSpec& spec) {
   // A root of B_nf within 1e-9 of the unit circle counts as on it (the paper's notch has its
   // zeros exactly there: 1 - 2 cos w0 z^-1 + z^-2).
   constexpr double kOnCircle = 1e-9;
+  const bool any_q_band_below_0db =
+      std::any_of(spec.bounds.begin(), spec.bounds.end(), [](const FrequencyBound& b) {
+        const auto* band = std::get_if<QBandBound>(&b);
+        return band != nullptr && band->limit_db < 0.0;
+      });
+  if (!any_q_band_below_0db) return std::nullopt;  // the common case: no roots to compute
   std::vector<double> zero_hz;
   for (const std::complex<double>& r : spec.notch_numerator.roots())
     if (std::abs(std::abs(r) - 1.0) <= kOnCircle)

@@ -183,10 +183,9 @@ QFilterDesign infeasible_without_solve(const QFilterSpec& spec, const std::strin
 
 QFilterDesign design_optimal(const QFilterSpec& spec, const QFilterSolveOptions& options,
                              QFilterSolverCache* cache) {
-  spec.validate();
+  check_design_memory(spec, options);  // validates spec; before the problem is built
   if (const auto reason = detail::impossible_band(spec))
     return infeasible_without_solve(spec, *reason);
-  check_design_memory(spec, options);  // before the problem is built
   const solver::Options engine = engine_options(options);
   if (options.formulation == QFilterFormulation::p_form)
     return solve_built(build_qfilter_problem(spec), engine, options.verification, cache);

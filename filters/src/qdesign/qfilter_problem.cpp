@@ -191,10 +191,12 @@ QFilterConicProblem build(const QFilterSpec& spec, Form form) {
     add_brl_lmi(out.realisation, taps, gamma, n > 0 ? &p : nullptr, builder);
   }
   add_bound_cones(s, taps, form == Form::sdpa, builder);
-  std::vector<LinearExpression> theta;
-  for (Index j = 0; j < nk1; ++j)
-    theta.push_back(taps.combination(Eigen::RowVectorXd::Unit(nk1, j)));
-  detail::add_bound_lmis(s, theta, builder);
+  if (has_bound_lmis(s.bounds)) {
+    std::vector<LinearExpression> theta;
+    for (Index j = 0; j < nk1; ++j)
+      theta.push_back(taps.combination(Eigen::RowVectorXd::Unit(nk1, j)));
+    detail::add_bound_lmis(s, theta, builder);
+  }
 
   solver::BuiltProblem built = builder.build();
   out.problem = std::move(built.problem);
