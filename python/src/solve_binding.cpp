@@ -42,7 +42,9 @@ equilibration_iterations, equilibration_min_scale, equilibration_max_scale,
 static_regularization, static_regularization_proportional, dynamic_regularization,
 dynamic_threshold, dynamic_growth, dynamic_max_retries, refinement_max_steps,
 refinement_rel_tol, refinement_stop_ratio, max_step_fraction, verbosity (log to stderr),
-time_limit_s, backend ("automatic", "dense", "sparse_ldl", "schur", "diagonal_sum"), and
+time_limit_s, memory_limit_mib (refuse with ValueError a problem whose estimated memory on its
+backend exceeds this many MiB; 0, the default, means this machine's memory),
+backend ("automatic", "dense", "sparse_ldl", "schur", "diagonal_sum"), and
 tolerances / reduced_tolerances as dicts of gap_abs, gap_rel, feasibility, infeasibility.
 An unknown name or a bad value raises ValueError naming it.  Ctrl-C stops the solve
 (status "interrupted") and raises KeyboardInterrupt.)doc";
@@ -115,6 +117,10 @@ Options make_options(const py::kwargs& kwargs) {
       set_tolerances(options.reduced_tolerances, value, name);
     } else if (name == "backend") {
       options.backend = backend_from_name(text(value, name));
+    } else if (name == "memory_limit_mib") {
+      const int mib = integer(value, name);
+      if (mib < 0) throw py::value_error(name + ": must be >= 0");
+      options.memory_limit_bytes = static_cast<std::size_t>(mib) * 1048576;
     } else if (name == "time_limit_s") {
       // The one option that may be +inf (its default: no limit); real_number refuses infinities.
       const bool unlimited = py::isinstance<py::float_>(value) &&

@@ -103,6 +103,27 @@ def test_options_by_name():
     assert set(tight.timings) >= {"setup_s", "factor_s", "kkt_solve_s"}
 
 
+def test_memory_limit_refuses_before_building():
+    # One PSD block of order 30: the sparse KKT matrix holds a dense 465 x 465 block (svec size
+    # 465, about 8 MB in the estimate), the Schur route a 1 x 1 matrix.
+    n = 30
+    G = np.zeros((n * (n + 1) // 2, 1))
+    k = 0
+    for j in range(n):  # svec: lower triangle column by column, diagonal first in each column
+        G[k, 0] = -1.0
+        k += n - j
+    h = np.zeros(n * (n + 1) // 2)
+    c = np.array([1.0])
+    with pytest.raises(ValueError, match="memory limit of 4 MiB"):
+        qshape.solve(c, None, None, G, h, {"s": [n]}, backend="sparse_ldl", memory_limit_mib=4)
+    # min t s.t. t I >= 0: the Schur backend fits the same limit (optimum t = 0).
+    result = qshape.solve(c, None, None, G, h, {"s": [n]}, backend="schur", memory_limit_mib=4)
+    assert result.status in ("optimal", "almost_optimal")
+    assert abs(result.x[0]) < 1e-6
+    with pytest.raises(ValueError, match="memory_limit_mib"):
+        qshape.solve(c, None, None, G, h, {"s": [n]}, memory_limit_mib=-1)
+
+
 def test_concurrent_solves_from_threads():
     # solve releases the GIL; the engine shares nothing between calls, so threads agree.
     from concurrent.futures import ThreadPoolExecutor

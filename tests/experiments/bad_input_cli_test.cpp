@@ -98,3 +98,26 @@ TEST_CASE("qshape fit: a bad FRF file exits 2 naming FILE:LINE", "[cli][fit]") {
             },
             "fit {} --fs 1000 --order 2/2 --delay 1");
 }
+
+TEST_CASE("qshape solve: a problem over --memory-limit-mib exits 2 with the estimate",
+          "[cli][solve][memory]") {
+  // min y s.t. y I - I >= 0 in one PSD block of order 30 (optimum 1). Its svec size is 465, so
+  // the sparse KKT matrix holds a dense 465^2 block (about 8 MB at 38 bytes an entry); the
+  // Schur route needs a few hundred KB.
+  std::string file = "1\n1\n30\n1.0\n";
+  for (int i = 1; i <= 30; ++i) {
+    file += "0 1 " + std::to_string(i) + " " + std::to_string(i) + " 1.0\n";
+    file += "1 1 " + std::to_string(i) + " " + std::to_string(i) + " 1.0\n";
+  }
+  const Run refused =
+      run_on_file("identity30.dat-s", file, "solve --backend sparse-ldl --memory-limit-mib 4 {}");
+  INFO("stderr: " << refused.err);
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Catch::Contains("sparse_ldl backend"));
+  CHECK_THAT(refused.err, Catch::Contains("more than the memory limit of 4 MiB"));
+  CHECK_THAT(refused.err, Catch::Contains("the schur backend"));
+  // The automatic choice (the Schur backend for an SDPA-form problem) fits the same limit.
+  const Run accepted = run_on_file("identity30.dat-s", file, "solve --memory-limit-mib 4 {}");
+  INFO("stderr: " << accepted.err);
+  CHECK(accepted.exit_code == 0);
+}

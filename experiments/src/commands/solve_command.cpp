@@ -2,6 +2,7 @@
 // conic engine. Objectives are reported in the file's convention: for SDPA files that is SDPA's
 // (objective_primal is what SDPA prints as objValPrimal, objective_dual its objValDual).
 #include <cmath>
+#include <cstddef>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -30,6 +31,7 @@ struct SolveArguments {
   bool tolerance_given = false;  // false: the engine's default tolerances
   int max_iterations = -1;       // negative: the engine's default
   BackendKind backend = BackendKind::automatic;
+  std::size_t memory_limit_mib = 0;  // 0: this machine's memory
 };
 
 solver::Options make_options(const SolveArguments& args) {
@@ -44,6 +46,7 @@ solver::Options make_options(const SolveArguments& args) {
   }
   if (args.max_iterations >= 0) options.max_iterations = args.max_iterations;
   options.backend = args.backend;
+  options.memory_limit_bytes = args.memory_limit_mib * 1048576;
   if (!args.json) {
     options.verbosity = 1;
     options.log_stream = &std::cout;
@@ -144,6 +147,10 @@ void register_solve_command(CLI::App& app, CommandContext& context) {
                   "KKT backend: auto, sparse-ldl, dense, schur or diagonal-sum (one PSD block "
                   "with diagonal-sum constraints, see diagonal_sum_structure.hpp)")
       ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case));
+  cmd->add_option("--memory-limit-mib", args->memory_limit_mib,
+                  "Refuse (exit 2) a problem whose estimated memory on its backend exceeds this "
+                  "many MiB (default 0: this machine's memory)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40));
   cmd->callback([args, tolerance, &context]() {
     args->tolerance_given = tolerance->count() > 0;
     context.exit_code = run_solve(*args);

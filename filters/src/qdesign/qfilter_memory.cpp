@@ -1,9 +1,6 @@
 #include "qshape/filters/qdesign/qfilter_memory.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -11,6 +8,7 @@
 
 #include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/qdesign/qfilter_reduced_problem.hpp"
+#include "qshape/solver/memory_estimate.hpp"
 
 namespace qshape::filters {
 namespace {
@@ -22,39 +20,6 @@ bool uses_diagonal_sum_route(const QFilterSpec& spec, const QFilterSolveOptions&
   return options.formulation == QFilterFormulation::reduced && !has_bound_lmis(spec.bounds) &&
          (options.solver.backend == solver::BackendKind::automatic ||
           options.solver.backend == solver::BackendKind::diagonal_sum);
-}
-
-double physical_memory_bytes() {
-  const long pages = sysconf(_SC_PHYS_PAGES);
-  const long page_size = sysconf(_SC_PAGE_SIZE);
-  if (pages <= 0 || page_size <= 0) return 0.0;
-  return static_cast<double>(pages) * static_cast<double>(page_size);
-}
-
-// cgroup v2's limit of this process's group ("max" or absent: none, 0 returned).
-double cgroup_memory_limit_bytes() {
-  std::ifstream in("/sys/fs/cgroup/memory.max");
-  std::string text;
-  if (!(in >> text) || text == "max") return 0.0;
-  try {
-    return std::stod(text);
-  } catch (const std::exception&) {
-    return 0.0;
-  }
-}
-
-// The smaller of the two, whichever is known; 0 when neither is (no check).
-double machine_memory_bytes() {
-  const double physical = physical_memory_bytes();
-  const double cgroup = cgroup_memory_limit_bytes();
-  if (physical > 0.0 && cgroup > 0.0) return std::min(physical, cgroup);
-  return std::max(physical, cgroup);
-}
-
-std::string human_bytes(double bytes) {
-  if (bytes >= 1099511627776.0) return fmt::format("{:.1f} TiB", bytes / 1099511627776.0);
-  if (bytes >= 1073741824.0) return fmt::format("{:.1f} GiB", bytes / 1073741824.0);
-  return fmt::format("{:.0f} MiB", bytes / 1048576.0);
 }
 
 }  // namespace
@@ -81,8 +46,7 @@ double estimated_design_bytes(const QFilterSpec& spec, const QFilterSolveOptions
 
 double design_memory_limit_bytes(const QFilterSolveOptions& options) {
   if (options.memory_limit_bytes > 0) return static_cast<double>(options.memory_limit_bytes);
-  static const double machine = machine_memory_bytes();  // read once per process
-  return machine;
+  return solver::machine_memory_bytes();
 }
 
 void check_design_memory(const QFilterSpec& spec, const QFilterSolveOptions& options) {
@@ -96,7 +60,7 @@ void check_design_memory(const QFilterSpec& spec, const QFilterSolveOptions& opt
   throw std::invalid_argument(fmt::format(
       "QFilterSpec.fir_order: n_k = {} needs about {} for {}, more than the memory limit of {} "
       "(QFilterSolveOptions::memory_limit_bytes; 0 means this machine's memory)",
-      spec.fir_order, human_bytes(needed), route, human_bytes(limit)));
+      spec.fir_order, solver::format_bytes(needed), route, solver::format_bytes(limit)));
 }
 
 }  // namespace qshape::filters

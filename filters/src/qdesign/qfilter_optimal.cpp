@@ -130,6 +130,8 @@ std::string_view to_string(QFilterDirection direction) {
 
 solver::Options engine_options(const QFilterSolveOptions& options) {
   solver::Options engine = options.solver;
+  // The design's limit binds the engine's own estimate too (unless the engine has its own).
+  if (engine.memory_limit_bytes == 0) engine.memory_limit_bytes = options.memory_limit_bytes;
   switch (options.direction) {
     case QFilterDirection::automatic: {
       // HKM where the backend applies H itself (settings.hpp): not the dense or schur backends.

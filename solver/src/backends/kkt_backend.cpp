@@ -5,6 +5,7 @@
 
 #include "qshape/solver/builder.hpp"
 #include "qshape/solver/diagonal_sum_structure.hpp"
+#include "qshape/solver/memory_estimate.hpp"
 
 namespace qshape::solver {
 
@@ -27,7 +28,13 @@ BackendKind select_backend(const ConicProblem& problem,
     psd_rows += cone.size();
     largest_psd = std::max(largest_psd, cone.dim);
   }
-  const bool sdpa_form = p <= n && n <= 2000 && largest_psd >= 10 && 2 * psd_rows >= m;
+  // Beyond n = 2000 the Schur matrix (n^2) is still the smaller choice when the sparse KKT
+  // matrix would hold larger dense PSD blocks (theta problems: one block of order 250 is a dense
+  // 31375^2 square in the KKT pattern, against M of order 3028).
+  const bool sdpa_form =
+      p <= n && largest_psd >= 10 && 2 * psd_rows >= m &&
+      (n <= 2000 || estimate_solve_memory(problem, BackendKind::schur).backend_bytes <
+                        estimate_solve_memory(problem, BackendKind::sparse_ldl).backend_bytes);
   if (sdpa_form) return BackendKind::schur;
   const double dim = static_cast<double>(n + p + m);
   const double nonzeros = 2.0 * (problem.A.nonZeros() + problem.G.nonZeros()) + dim;

@@ -1,5 +1,7 @@
 #include "engine/prepared_problem.hpp"
 
+#include "qshape/solver/memory_estimate.hpp"
+
 namespace qshape::solver::detail {
 namespace {
 
@@ -15,6 +17,7 @@ void equilibrate_into(PreparedProblem& prepared, const Options& options) {
 }
 
 void new_backend(PreparedProblem& prepared, const Options& options) {
+  check_solve_memory(prepared.scaled, prepared.kind, options);
   prepared.backend = make_kkt_backend(prepared.kind, prepared.scaled, options);
   prepared.backend->analyze(prepared.scaled);
 }

@@ -121,9 +121,9 @@ class KktBackend {
 
 // Structural choice for BackendKind::automatic:
 //   diagonal_sum when the problem has the structure of diagonal_sum_structure.hpp;
-//   schur      when there are no equality rows or few (p <= n), few variables (n <= 2000) and the
-//              PSD cones hold most of the cone rows with a largest block of order >= 10
-//              (SDPA-form problems);
+//   schur      when there are no equality rows or few (p <= n), the PSD cones hold most of the
+//              cone rows with a largest block of order >= 10 (SDPA-form problems), and either
+//              n <= 2000 or its estimated memory (memory_estimate.hpp) is below sparse_ldl's;
 //   dense      when n + p + m <= 300 or the KKT matrix is more than 20 % dense;
 //   sparse_ldl otherwise.
 // A known structure (Options::known_structure) of kind "diagonal_sum" gives diagonal_sum directly.

@@ -1,6 +1,7 @@
 #pragma once
 // Options of one call to solve(). There is no global state: every call gets its own Options, so
 // any number of solves may run concurrently in different threads.
+#include <cstddef>
 #include <functional>
 #include <iosfwd>
 #include <limits>
@@ -84,6 +85,9 @@ struct Options {
   double log_delay_s = 0.0;
 
   double time_limit_s = std::numeric_limits<double>::infinity();  // > 0, wall clock
+  // Refuse (std::invalid_argument) a problem whose estimated memory on its backend exceeds this
+  // many bytes (memory_estimate.hpp); 0 (default) means this machine's memory.
+  std::size_t memory_limit_bytes = 0;
   // Polled once per iteration; returning true stops the solve with status interrupted. Must be
   // safe to call from the solving thread.
   std::function<bool()> interrupt;
