@@ -3,11 +3,20 @@
 find_package(CLI11 CONFIG REQUIRED)  # also found by QshapeDependencies when experiments are built
 
 add_library(qshape_bench_support STATIC support/process_timer.cpp support/external_sdp_solver.cpp
+                                       support/sdplib_table.cpp
                                        support/blas_context.cpp support/allocator_context.cpp
                                        support/benchmark_start.cpp)
 target_include_directories(qshape_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(qshape_bench_support PRIVATE qshape_solver benchmark::benchmark)
+target_link_libraries(qshape_bench_support PRIVATE qshape_solver benchmark::benchmark
+                                                   nlohmann_json::nlohmann_json)
 qshape_set_warnings(qshape_bench_support)
+# Children are timed through this launcher, so that their peak memory does not include the
+# benchmark's own (support/rusage_launcher.cpp).
+add_executable(qshape_rusage_launcher support/rusage_launcher.cpp)
+qshape_set_warnings(qshape_rusage_launcher)
+add_dependencies(qshape_bench_support qshape_rusage_launcher)
+target_compile_definitions(qshape_bench_support
+  PRIVATE QSHAPE_RUSAGE_LAUNCHER="$<TARGET_FILE:qshape_rusage_launcher>")
 
 file(GLOB _bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # The sweep throughput bench drives the sweep runner of the command line's library.

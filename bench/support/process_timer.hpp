@@ -2,6 +2,7 @@
 // CPU timing of a solve for the benchmarks: the calling thread's CPU time for in-process solves,
 // and the rusage (user + system CPU) of a child process for external solvers such as CSDP and
 // SDPA. CPU time rather than wall clock, because the benchmark machines are shared.
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <string>
@@ -33,11 +34,19 @@ struct ProcessOptions {
 struct ProcessRun {
   ProcessOutcome outcome = ProcessOutcome::spawn_failed;
   int exit_code = -1;  // meaningful for ProcessOutcome::exited only
-  double cpu_s = 0.0;  // user + system CPU of the child (includes its start-up and file reading)
+  // User + system CPU of the child (includes its start-up and file reading); 0 when it timed out
+  // under the launcher (which dies with it before it can report).
+  double cpu_s = 0.0;
   double wall_s = 0.0;
+  // Peak resident set size of the child alone (its rusage ru_maxrss, KiB on Linux, times 1024),
+  // through the launcher (rusage_launcher.cpp): a child spawned directly would count this
+  // process's resident set too. 0 when the child did not run or timed out; -1 when the launcher
+  // is missing (the child is then spawned directly and its memory is not reported).
+  std::int64_t max_rss_bytes = 0;
 };
 
-// Runs argv (argv[0] an absolute path; no PATH search) single-threaded: the environment is
+// Runs argv (argv[0] an absolute path; no PATH search), through qshape_rusage_launcher when it
+// was built, single-threaded: the environment is
 // exactly OMP_NUM_THREADS=1, OPENBLAS_NUM_THREADS=1, MKL_NUM_THREADS=1, GOTO_NUM_THREADS=1 and
 // PATH=/usr/bin:/bin (solvers that take a thread-count flag must also be given it, e.g.
 // sdpa -numThreads 1). Throws std::invalid_argument for an empty argv or bad options.
