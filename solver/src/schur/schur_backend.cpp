@@ -36,6 +36,10 @@ void SchurBackend::analyze(const ConicProblem& scaled_problem) {
     dense_a_.setZero(scaled_problem.num_equalities(), scaled_problem.num_variables());
   m_.resize(scaled_problem.num_variables(), scaled_problem.num_variables());
   work_rows_.resize(scaled_problem.num_cone_rows());
+  Index largest_psd = 0;
+  for (const ConeSpec& cone : scaled_problem.cones)
+    if (cone.kind == ConeKind::psd) largest_psd = std::max(largest_psd, cone.dim);
+  exact_rows_ = largest_psd >= kExactRowsMinOrder ? scaled_problem.num_cone_rows() : 0;
   factored_ = false;
 }
 

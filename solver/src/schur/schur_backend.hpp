@@ -31,10 +31,19 @@ class SchurBackend final : public KktBackend {
   void solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx, Vector& dy,
              Vector& dz) override;
   Regularization used_regularization() const override { return used_; }
+  // solve() takes dz = H^{-1} (G dx - rz) on every cone row, so G dx - H dz = rz holds by
+  // construction there, up to the rounding of H H^{-1}. With a PSD block of order >=
+  // kExactRowsMinOrder the refinement checks the x and y rows only: its residual's products with
+  // H (two GEMMs per block, more than the solve itself) then buy nothing it can reduce. Below
+  // that order they are cheap, and checking them helps the endgames of small problems (SDPLIB
+  // control1 reaches optimal only so).
+  Index rows_satisfied_by_construction() const override { return exact_rows_; }
 
   // The assembled M (lower triangle) of the last factor(), for tests and diagnostics.
   const Eigen::MatrixXd& schur_matrix() const { return m_; }
   const SchurAssembler& assembler() const;
+
+  static constexpr Index kExactRowsMinOrder = 32;
 
  private:
   // One attempt at the numeric factorisation with `reg`; false on a bad or tiny pivot.
@@ -51,7 +60,8 @@ class SchurBackend final : public KktBackend {
   Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> s_factor_;
   Regularization used_;
   bool factored_ = false;
-  Vector work_rows_;  // m: H^{-1} rz, then G dx - rz
+  Vector work_rows_;      // m: H^{-1} rz, then G dx - rz
+  Index exact_rows_ = 0;  // rows_satisfied_by_construction()
 };
 
 }  // namespace qshape::solver::schur
