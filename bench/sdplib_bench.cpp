@@ -18,6 +18,7 @@
 //                              whole-process CPU time and peak memory compare with CSDP's.
 //   --timeout_s=S              wall-clock limit of every child; a child that reaches it is
 //                              killed and its row reported as timed_out (an error, not a time).
+//                              The in-process solve takes it as Options::time_limit_s.
 //   --table_out=PATH           the ratio table (qshape / other, and their geometric means),
 //                              PATH.json and PATH.csv (default sdplib_bench_table); columns in
 //                              support/sdplib_table.hpp.
@@ -110,14 +111,18 @@ bool record_process(benchmark::State& state, const qb::ProcessRun& run, qb::Sdpl
   return false;
 }
 
-void bench_qshape(benchmark::State& state, fs::path file, qb::SdplibEntry* entry) {
+// The in-process solve gets --timeout_s as its time limit (status max_iterations when reached).
+void bench_qshape(benchmark::State& state, fs::path file, double timeout_s,
+                  qb::SdplibEntry* entry) {
+  Options options;
+  options.time_limit_s = timeout_s;
   SolverStatus status = SolverStatus::numerical_error;
   int iterations = 0;
   for (auto _ : state) {
     const auto wall_start = std::chrono::steady_clock::now();
     const double cpu_start = qb::thread_cpu_seconds();
     const io::ProblemFile problem = io::read_sdpa_file(file);
-    const SolveResult result = solve(problem.problem);
+    const SolveResult result = solve(problem.problem, options);
     entry->cpu_s = qb::thread_cpu_seconds() - cpu_start;
     state.SetIterationTime(entry->cpu_s);
     entry->wall_s =
@@ -209,7 +214,8 @@ void register_benchmarks(const fs::path& dir, const std::vector<std::string>& pr
     // std::map never moves its elements, so the pointers stay valid while more are added.
     auto& row = (*results)[problem];
     configure(benchmark::RegisterBenchmark((std::string(qb::kQshape) + "/" + problem).c_str(),
-                                           bench_qshape, file, &row[qb::kQshape]));
+                                           bench_qshape, file, options.timeout_s,
+                                           &row[qb::kQshape]));
     for (const auto solver : {qb::ExternalSdpSolver::csdp, qb::ExternalSdpSolver::sdpa}) {
       const std::string name(qb::to_string(solver));
       configure(benchmark::RegisterBenchmark((name + "/" + problem).c_str(), bench_external, solver,
