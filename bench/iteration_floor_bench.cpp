@@ -42,6 +42,7 @@
 #include "qshape/filters/qdesign/qfilter_spec.hpp"
 #include "qshape/solver/solve.hpp"
 #include "structured/diagonal_sum_gram.hpp"
+#include "support/bench_command_line.hpp"
 #include "support/benchmark_start.hpp"
 #include "support/process_timer.hpp"
 
@@ -225,11 +226,9 @@ void register_benchmarks(const FloorOptions& options, KernelTimes* times) {
 
 int main(int argc, char** argv) {
   FloorOptions options;
-  CLI::App app{"Per-iteration kernels of the structured solve against the whole solve"};
-  app.allow_extras();  // --benchmark_* flags go to Google Benchmark
-  app.set_help_flag();
-  bool help = false;
-  app.add_flag("-h,--help", help, "Print this help and Google Benchmark's flags");
+  qshape::bench::BenchCommandLine command_line(
+      "Per-iteration kernels of the structured solve against the whole solve");
+  CLI::App& app = command_line.app();
   app.add_option("--nk", options.nk_values, "Comma-separated FIR orders")
       ->delimiter(',')
       ->check(CLI::Range(1, 4096))
@@ -237,16 +236,7 @@ int main(int argc, char** argv) {
   app.add_option("--max_nk_design", options.max_nk_design,
                  "Largest n_k whose whole design (with verification) is timed")
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error);
-  }
-  if (help) {
-    std::cout << app.help() << "\n";
-    benchmark::PrintDefaultHelp();
-    return 0;
-  }
+  if (const auto stop = command_line.parse(argc, argv)) return *stop;
   std::vector<std::string> rest = app.remaining();
   if (!qshape::bench::start_benchmarks(argv[0], rest)) return 2;
   KernelTimes times;

@@ -20,6 +20,7 @@
 #include <CLI/CLI.hpp>
 
 #include "qshape/filters/qdesign/qfilter_design.hpp"
+#include "support/bench_command_line.hpp"
 #include "support/benchmark_start.hpp"
 
 namespace qf = qshape::filters;
@@ -78,16 +79,13 @@ void bench_band_routes(benchmark::State& state, int nk) {
 int main(int argc, char** argv) {
   std::vector<int> nks = {8, 16, 24, 32};
   int iterations = 2;
-  CLI::App app{"Band bounds against the point list they replace, side by side"};
-  app.allow_extras();  // --benchmark_* flags go to Google Benchmark
+  qshape::bench::BenchCommandLine command_line(
+      "Band bounds against the point list they replace, side by side");
+  CLI::App& app = command_line.app();
   app.add_option("--nk", nks, "FIR orders n_k")->delimiter(',')->check(CLI::Range(2, 4096));
   app.add_option("--iterations", iterations, "Rounds of the three designs per n_k")
       ->check(CLI::Range(1, 1000));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const auto stop = command_line.parse(argc, argv)) return *stop;
   for (const int nk : nks)
     benchmark::RegisterBenchmark(("qfilter_band/nk:" + std::to_string(nk)).c_str(),
                                  bench_band_routes, nk)

@@ -59,6 +59,7 @@
 #include "qshape/filters/systems/elementary_filters.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
 #include "qshape/solver/solve.hpp"
+#include "support/bench_command_line.hpp"
 #include "support/benchmark_start.hpp"
 #include "support/external_sdp_solver.hpp"
 #include "support/process_timer.hpp"
@@ -414,22 +415,14 @@ void register_bounds_sweep(const SweepOptions& options) {
     }
 }
 
-void print_help_footer() {
-  std::cout << "\nGoogle Benchmark flags (all passed through):\n";
-  benchmark::PrintDefaultHelp();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   SweepOptions options;
-  CLI::App app{
+  qshape::bench::BenchCommandLine command_line(
       "n_k sweep of the optimal Q filter: structured backend, generic engine, "
-      "closed forms, CSDP and SDPA side by side"};
-  app.allow_extras();  // --benchmark_* flags go to Google Benchmark
-  app.set_help_flag();
-  bool help = false;
-  app.add_flag("-h,--help", help, "Print this help and Google Benchmark's flags");
+      "closed forms, CSDP and SDPA side by side");
+  CLI::App& app = command_line.app();
   app.add_option("--nk", options.nk_values, "Comma-separated FIR orders")->delimiter(',');
   for (auto& [method, cap] : options.max_nk)
     app.add_option("--max_nk_" + method, cap, "Largest n_k of " + method)->capture_default_str();
@@ -461,16 +454,7 @@ int main(int argc, char** argv) {
   app.add_option("--bounds", options.bounds_values,
                  "Comma-separated numbers of magnitude bounds p (>= 2; '' skips the bound sweep)")
       ->delimiter(',');
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  if (help) {
-    std::cout << app.help();
-    print_help_footer();
-    return 0;
-  }
+  if (const auto stop = command_line.parse(argc, argv)) return *stop;
   std::vector<std::string> rest = app.remaining();
   if (!qshape::bench::start_benchmarks(argv[0], rest)) return 2;
   try {

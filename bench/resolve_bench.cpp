@@ -29,6 +29,7 @@
 #include "qshape/filters/qdesign/qfilter_spec.hpp"
 #include "qshape/solver/solve.hpp"
 #include "qshape/solver/solver.hpp"
+#include "support/bench_command_line.hpp"
 #include "support/benchmark_start.hpp"
 #include "support/process_timer.hpp"
 
@@ -160,16 +161,13 @@ void bench_interleaved(benchmark::State& state, const std::vector<qs::ConicProbl
 
 int main(int argc, char** argv) {
   ResolveOptions options;
-  CLI::App app{"Re-solves of one problem shape: one Solver object against cold solves"};
-  app.allow_extras();  // --benchmark_* flags go to Google Benchmark
+  qshape::bench::BenchCommandLine command_line(
+      "Re-solves of one problem shape: one Solver object against cold solves");
+  CLI::App& app = command_line.app();
   app.add_option("--points", options.points, "Points (DC bound levels from -60 to -40 dB)")
       ->check(CLI::Range(2, 100000));
   app.add_option("--nk", options.nk, "FIR order n_k of every point")->check(CLI::Range(1, 4096));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const auto stop = command_line.parse(argc, argv)) return *stop;
   const std::vector<qs::ConicProblem> points = build_points(options);
   benchmark::RegisterBenchmark("resolve/cold", bench_route, &points, &solve_cold, &solve_by_object)
       ->Unit(benchmark::kMillisecond)

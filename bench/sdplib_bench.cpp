@@ -46,6 +46,7 @@
 
 #include "qshape/solver/io/sdpa_format.hpp"
 #include "qshape/solver/solve.hpp"
+#include "support/bench_command_line.hpp"
 #include "support/benchmark_start.hpp"
 #include "support/external_sdp_solver.hpp"
 #include "support/process_timer.hpp"
@@ -240,11 +241,8 @@ void drop_unmeasured(qb::SdplibResults& results) {
 
 int main(int argc, char** argv) {
   BenchOptions options;
-  CLI::App app{"SDPLIB: qshape against CSDP and SDPA, side by side"};
-  app.allow_extras();  // --benchmark_* flags go to Google Benchmark
-  app.set_help_flag();
-  bool help = false;
-  app.add_flag("-h,--help", help, "Print this help and Google Benchmark's flags");
+  qb::BenchCommandLine command_line("SDPLIB: qshape against CSDP and SDPA, side by side");
+  CLI::App& app = command_line.app();
   app.add_option("--set", options.set, "sdplib or sdplib-large (a directory of ../shared)")
       ->capture_default_str();
   app.add_option("--problems", options.problems, "Only these problems (file stems)")
@@ -254,16 +252,7 @@ int main(int argc, char** argv) {
   app.add_option("--timeout_s", options.timeout_s, "Wall-clock limit of every child process");
   app.add_option("--table_out", options.table_prefix, "Ratio table: PATH.json and PATH.csv")
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error);
-  }
-  if (help) {
-    std::cout << app.help() << "\n";
-    benchmark::PrintDefaultHelp();
-    return 0;
-  }
+  if (const auto stop = command_line.parse(argc, argv)) return *stop;
   const fs::path dir = fs::path(QSHAPE_SHARED_DIR) / options.set;
   qb::SdplibResults results;
   try {

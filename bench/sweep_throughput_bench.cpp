@@ -22,6 +22,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "support/bench_command_line.hpp"
 #include "support/benchmark_start.hpp"
 #include "sweep/point_evaluator.hpp"
 #include "sweep/sweep_runner.hpp"
@@ -82,17 +83,14 @@ void bench_sweep(benchmark::State& state, const ThroughputOptions* options, int 
 
 int main(int argc, char** argv) {
   ThroughputOptions options;
-  CLI::App app{"Sweep throughput: Q-filter design points per second, 1 and 2 jobs"};
-  app.allow_extras();  // --benchmark_* flags go to Google Benchmark
+  qshape::bench::BenchCommandLine command_line(
+      "Sweep throughput: Q-filter design points per second, 1 and 2 jobs");
+  CLI::App& app = command_line.app();
   app.add_option("--points", options.points, "Points per sweep (f0 from 500 to 3500 Hz)")
       ->check(CLI::Range(2, 1000000));
   app.add_option("--nk", options.nk, "FIR order n_k of every point")->check(CLI::Range(1, 4096));
   app.add_option("--work_dir", options.work_dir, "Scratch directory for the sweep outputs");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const auto stop = command_line.parse(argc, argv)) return *stop;
   fs::create_directories(options.work_dir);
   for (int jobs : {1, 2}) {
     benchmark::RegisterBenchmark(fmt::format("sweep/jobs:{}", jobs).c_str(), bench_sweep, &options,
