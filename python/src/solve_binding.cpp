@@ -20,6 +20,7 @@ namespace qshape::python {
 namespace {
 
 using solver::Options;
+using solver::PsdDirection;
 using solver::Tolerances;
 
 const char* const kSolveDoc = R"doc(solve(c, A, b, G, h, cones, **options) -> SolveResult
@@ -44,7 +45,8 @@ dynamic_threshold, dynamic_growth, dynamic_max_retries, refinement_max_steps,
 refinement_rel_tol, refinement_stop_ratio, max_step_fraction, verbosity (log to stderr),
 time_limit_s, memory_limit_mib (refuse with ValueError a problem whose estimated memory on its
 backend exceeds this many MiB; 0, the default, means this machine's memory),
-backend ("automatic", "dense", "sparse_ldl", "schur", "diagonal_sum"), and
+backend ("automatic", "dense", "sparse_ldl", "schur", "diagonal_sum"), psd_direction ("auto",
+"nt", "hkm", "hkm-dual"; the result's psd_direction says which one was taken), and
 tolerances / reduced_tolerances as dicts of gap_abs, gap_rel, feasibility, infeasibility.
 An unknown name or a bad value raises ValueError naming it.  Ctrl-C stops the solve
 (status "interrupted") and raises KeyboardInterrupt.)doc";
@@ -117,6 +119,17 @@ Options make_options(const py::kwargs& kwargs) {
       set_tolerances(options.reduced_tolerances, value, name);
     } else if (name == "backend") {
       options.backend = backend_from_name(text(value, name));
+    } else if (name == "psd_direction") {
+      const std::string direction = text(value, name);
+      const std::map<std::string, PsdDirection> directions{{"auto", PsdDirection::automatic},
+                                                           {"nt", PsdDirection::nesterov_todd},
+                                                           {"hkm", PsdDirection::hkm},
+                                                           {"hkm-dual", PsdDirection::hkm_dual}};
+      const auto it = directions.find(direction);
+      if (it == directions.end())
+        throw py::value_error("psd_direction: unknown direction '" + direction +
+                              "' (expected auto, nt, hkm or hkm-dual)");
+      options.psd_direction = it->second;
     } else if (name == "memory_limit_mib") {
       const int mib = integer(value, name);
       if (mib < 0) throw py::value_error(name + ": must be >= 0");
@@ -276,6 +289,10 @@ void register_solve(py::module_& m) {
           },
           "Mittelmann's six DIMACS errors")
       .def_readonly("backend", &SolveResult::backend, "KKT backend used")
+      .def_property_readonly(
+          "psd_direction",
+          [](const SolveResult& r) { return std::string(to_string(r.psd_direction)); },
+          "PSD search direction taken: nt, hkm or hkm-dual")
       .def_readonly("message", &SolveResult::message, "why the solve stopped")
       .def("brief_report", &SolveResult::brief_report)
       .def("full_report", &SolveResult::full_report)

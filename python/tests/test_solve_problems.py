@@ -132,3 +132,33 @@ def test_concurrent_solves_from_threads():
     with ThreadPoolExecutor(max_workers=2) as pool:
         results = list(pool.map(lambda _: qshape.solve(c, A, b, G, h, {"l": 7}), range(6)))
     assert all(np.array_equal(r.x, serial.x) for r in results)
+
+
+def test_psd_direction_option_and_result():
+    # min t s.t. t I - J >= 0 (J the all-ones matrix of order 4): the optimum is
+    # lambda_max(J) = 4, computed here by numpy, under each direction the Schur backend takes.
+    n = 4
+    rows = n * (n + 1) // 2
+    G = np.zeros((rows, 1))
+    h = np.zeros(rows)
+    k = 0
+    for j in range(n):  # svec: lower triangle column by column, off-diagonal entries times sqrt2
+        for i in range(j, n):
+            if i == j:
+                G[k, 0] = -1.0
+                h[k] = -1.0
+            else:
+                h[k] = -np.sqrt(2.0)
+            k += 1
+    expected = np.linalg.eigvalsh(np.ones((n, n))).max()
+    c = np.array([1.0])
+    for direction in ("nt", "hkm-dual", "auto"):
+        result = qshape.solve(c, None, None, G, h, {"s": [n]}, backend="schur",
+                              psd_direction=direction)
+        assert result.status == "optimal"
+        assert abs(result.objective_primal - expected) < 1e-6
+        assert result.psd_direction == ("hkm-dual" if direction == "hkm-dual" else "nt")
+    with pytest.raises(ValueError, match="psd_direction"):
+        qshape.solve(c, None, None, G, h, {"s": [n]}, psd_direction="sideways")
+    with pytest.raises(ValueError, match="psd_direction"):
+        qshape.solve(c, None, None, G, h, {"s": [n]}, backend="dense", psd_direction="hkm-dual")

@@ -26,6 +26,10 @@ std::string_view to_string(PsdDirection direction) {
       return "nt";
     case PsdDirection::hkm:
       return "hkm";
+    case PsdDirection::hkm_dual:
+      return "hkm-dual";
+    case PsdDirection::automatic:
+      return "auto";
   }
   return "unknown";
 }
@@ -72,6 +76,11 @@ void Options::validate() const {
           "options.psd_direction",
           "hkm needs a backend that applies H (sparse_ldl, diagonal_sum, custom or automatic), "
           "not dense or schur");
+  require(psd_direction != PsdDirection::hkm_dual ||
+              (backend == BackendKind::automatic || backend == BackendKind::schur ||
+               backend == BackendKind::custom),
+          "options.psd_direction",
+          "hkm-dual needs a backend that solves with H^{-1} alone (schur, custom or automatic)");
   require(backend != BackendKind::custom || static_cast<bool>(custom_backend),
           "options.custom_backend", "must be set when options.backend is custom");
 }

@@ -28,9 +28,9 @@ std::string SolveResult::brief_report() const {
   const std::string dimacs = defined ? fmt::format("{:.1e}", worst) : std::string("n/a");
   return fmt::format(
       "{}: primal {:.10g}, dual {:.10g}, {} iterations, {:.3f} s, max DIMACS "
-      "error {}, backend {}",
+      "error {}, backend {} ({})",
       to_string(status), objective_primal, objective_dual, iterations, solve_time_s, dimacs,
-      backend);
+      backend, to_string(psd_direction));
 }
 
 std::string SolveResult::full_report() const {

@@ -78,7 +78,7 @@ PolishRun run_polish(const ConicProblem& P, const Iterate& point) {
   const Options options;
   std::unique_ptr<KktBackend> backend = make_dense_backend(options);
   backend->analyze(P);
-  KktSolver kkt(P, *backend, options);
+  KktSolver kkt(P, *backend, options, PsdDirection::nesterov_todd);
   const ConeSet cones(P.cones);
   PolishRun run{{}, ConeScaling(P.cones)};
   Vector lambda(P.num_cone_rows());

@@ -1,5 +1,6 @@
 // The reduced Schur complement assembler against the naive dense product G' H G, where H is the
-// dense (W'W)^{-1} built column by column from its definition on each cone.
+// dense (W'W)^{-1} built column by column from its definition on each cone: V F V, or
+// (V F R + R F V) / 2 for the two-sided scaling of the hkm_dual direction.
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -29,7 +30,8 @@ Eigen::MatrixXd random_matrix(std::mt19937& rng, Index rows, Index cols) {
 
 // Columns get a per-block density drawn from {empty, one entry, sparse, dense} so that all three
 // formulas and the skipped block/column pairs occur.
-RandomSchurCase make_case(unsigned seed, Index columns, const std::vector<ConeSpec>& cones) {
+RandomSchurCase make_case(unsigned seed, Index columns, const std::vector<ConeSpec>& cones,
+                          bool two_sided = false) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::normal_distribution<double> normal;
@@ -61,6 +63,11 @@ RandomSchurCase make_case(unsigned seed, Index columns, const std::vector<ConeSp
       const Eigen::MatrixXd b = random_matrix(rng, n, n);
       s.congruence =
           b * b.transpose() / static_cast<double>(n) + 0.5 * Eigen::MatrixXd::Identity(n, n);
+      if (two_sided) {
+        const Eigen::MatrixXd c = random_matrix(rng, n, n);
+        s.congruence_right =
+            c * c.transpose() / static_cast<double>(n) + 0.25 * Eigen::MatrixXd::Identity(n, n);
+      }
     } else {
       s.diagonal = (random_matrix(rng, n, 1).array().abs() + 0.1).matrix();
       if (cone.kind == ConeKind::second_order) {
@@ -86,7 +93,12 @@ Eigen::MatrixXd dense_inverse_scaling(const RandomSchurCase& c) {
     if (cone.kind == ConeKind::psd) {
       for (Index e = 0; e < size; ++e) {
         const Eigen::MatrixXd f = smat(Vector::Unit(size, e), cone.dim);
-        block.col(e) = svec(s.congruence * f * s.congruence);
+        if (s.congruence_right.size() == 0) {
+          block.col(e) = svec(s.congruence * f * s.congruence);
+        } else {
+          const Eigen::MatrixXd vfr = s.congruence * f * s.congruence_right;
+          block.col(e) = svec(Eigen::MatrixXd(0.5 * (vfr + vfr.transpose())));
+        }
       }
     } else {
       block = s.diagonal.asDiagonal();
@@ -112,8 +124,9 @@ const std::vector<ConeSpec> kMixedCones = {{ConeKind::nonnegative, 5},
 }  // namespace
 
 TEST_CASE("Schur assembler matches G'(W'W)^-1 G for every formula", "[schur]") {
+  const bool two_sided = GENERATE(false, true);
   for (unsigned seed = 1; seed <= 5; ++seed) {
-    const RandomSchurCase c = make_case(seed, 23, kMixedCones);
+    const RandomSchurCase c = make_case(seed, 23, kMixedCones, two_sided);
     const Eigen::MatrixXd dense_g = Eigen::MatrixXd(c.G);
     const Eigen::MatrixXd reference = dense_g.transpose() * dense_inverse_scaling(c) * dense_g;
     for (const auto forced :
@@ -124,7 +137,8 @@ TEST_CASE("Schur assembler matches G'(W'W)^-1 G for every formula", "[schur]") {
       SchurAssembler assembler(c.G, c.cones, model);
       Eigen::MatrixXd m;
       assembler.assemble(c.scalings, m);
-      INFO("seed " << seed << " formula " << (forced ? static_cast<int>(*forced) : -1));
+      INFO("seed " << seed << " formula " << (forced ? static_cast<int>(*forced) : -1)
+                   << " two-sided " << two_sided);
       REQUIRE(m.rows() == 23);
       CHECK(lower_relative_error(m, reference) < 1e-12);
       // The strict upper triangle is left at zero.

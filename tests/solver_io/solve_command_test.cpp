@@ -1,6 +1,7 @@
 // `qshape solve`: exit codes, the JSON keys and objectives in the file's convention, run through
 // the qshape_experiments library (CLI::App) and through the built binary.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -22,11 +23,15 @@ using qshape::cli::ExitCode;
 
 namespace {
 
+// Written to a private name and renamed into place: ctest runs the test cases as parallel
+// processes, several of which write the same file, and a reader must never see it half written.
 fs::path temp_file(const std::string& name, const std::string& text) {
   const fs::path dir = fs::temp_directory_path() / "qshape_solve_command_test";
   fs::create_directories(dir);
   const fs::path path = dir / name;
-  std::ofstream(path) << text;
+  const fs::path partial = dir / (name + "." + std::to_string(::getpid()) + ".partial");
+  std::ofstream(partial) << text;
+  fs::rename(partial, path);
   return path;
 }
 
@@ -153,4 +158,24 @@ TEST_CASE("the qshape binary returns the exit codes of qshape solve", "[cli]") {
   CHECK(exit_code(temp_file("truncated.dat-s", "2\n1\n2\n1").string()) == 2);
   CHECK(exit_code(temp_file("nan.dat-s", "1\n1\n1\n1\n1 1 1 1 nan\n").string()) == 2);
   CHECK(exit_code("--backend magic " + temp_file("small.dat-s", small_lp).string()) == 2);
+}
+
+TEST_CASE("qshape solve --direction: hkm-dual on the Schur backend, bad pairs exit 2", "[cli]") {
+  const std::string good = temp_file("small.dat-s", small_lp).string();
+  for (const char* direction : {"auto", "nt", "hkm", "hkm-dual"}) {
+    const RunResult r = run_solve({good, "--json", "--direction", direction});
+    INFO(direction << " stdout: " << r.out << "\nstderr: " << r.err);
+    REQUIRE(r.code == ExitCode::success);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    CHECK(j["status"] == "optimal");
+    CHECK(j["objective_primal"].get<double>() == Approx(3.0).epsilon(1e-7));
+    // auto takes NT here (no PSD block of the threshold order).
+    const std::string expected = std::string(direction) == "auto" ? "nt" : direction;
+    CHECK(j["psd_direction"] == expected);
+    if (std::string(direction) == "hkm-dual") CHECK(j["backend"] == "schur");
+  }
+  const RunResult dense = run_solve({good, "--direction", "hkm-dual", "--backend", "dense"});
+  CHECK(dense.code == ExitCode::bad_input);
+  CHECK(dense.err.find("options.psd_direction") != std::string::npos);
+  CHECK(run_solve({good, "--direction", "sideways"}).code == ExitCode::bad_input);
 }

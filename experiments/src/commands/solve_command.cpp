@@ -31,6 +31,7 @@ struct SolveArguments {
   bool tolerance_given = false;  // false: the engine's default tolerances
   int max_iterations = -1;       // negative: the engine's default
   BackendKind backend = BackendKind::automatic;
+  std::string direction = "auto";    // auto, nt, hkm or hkm-dual (psd_direction.hpp)
   std::size_t memory_limit_mib = 0;  // 0: this machine's memory
 };
 
@@ -46,6 +47,10 @@ solver::Options make_options(const SolveArguments& args) {
   }
   if (args.max_iterations >= 0) options.max_iterations = args.max_iterations;
   options.backend = args.backend;
+  options.psd_direction = args.direction == "hkm"        ? solver::PsdDirection::hkm
+                          : args.direction == "hkm-dual" ? solver::PsdDirection::hkm_dual
+                          : args.direction == "nt"       ? solver::PsdDirection::nesterov_todd
+                                                         : solver::PsdDirection::automatic;
   options.memory_limit_bytes = args.memory_limit_mib * 1048576;
   if (!args.json) {
     options.verbosity = 1;
@@ -81,6 +86,7 @@ nlohmann::json to_json(const io::ProblemFile& file, const solver::SolveResult& r
       {"timings", timings},
       {"dimacs_errors", dimacs},
       {"backend", result.backend},
+      {"psd_direction", std::string(solver::to_string(result.psd_direction))},
       {"message", result.message},
   };
 }
@@ -147,6 +153,12 @@ void register_solve_command(CLI::App& app, CommandContext& context) {
                   "KKT backend: auto, sparse-ldl, dense, schur or diagonal-sum (one PSD block "
                   "with diagonal-sum constraints, see diagonal_sum_structure.hpp)")
       ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case));
+  cmd->add_option("--direction", args->direction,
+                  "Search direction in the PSD blocks: auto (default: hkm-dual on the schur "
+                  "backend with a PSD block of order >= 150, else nt), nt, hkm (H(U) = "
+                  "sym(S U Z^-1); sparse-ldl, diagonal-sum) or hkm-dual (H^-1(U) = "
+                  "sym(Z U S^-1), CSDP's for SDPA files; schur)")
+      ->check(CLI::IsMember({"auto", "nt", "hkm", "hkm-dual"}));
   cmd->add_option("--memory-limit-mib", args->memory_limit_mib,
                   "Refuse (exit 2) a problem whose estimated memory on its backend exceeds this "
                   "many MiB (default 0: this machine's memory)")

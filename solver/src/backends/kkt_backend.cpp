@@ -44,10 +44,22 @@ BackendKind select_backend(const ConicProblem& problem,
 
 BackendKind select_backend(const ConicProblem& problem, const StructureDescription* known_structure,
                            PsdDirection direction) {
+  // hkm_dual forms H^{-1} only, which of the built-in backends the schur backend alone uses.
+  if (direction == PsdDirection::hkm_dual) return BackendKind::schur;
   const BackendKind kind = select_backend(problem, known_structure);
   if (direction == PsdDirection::hkm && (kind == BackendKind::dense || kind == BackendKind::schur))
     return BackendKind::sparse_ldl;
   return kind;
+}
+
+PsdDirection resolve_psd_direction(const ConicProblem& problem, BackendKind kind,
+                                   PsdDirection requested) {
+  if (requested != PsdDirection::automatic) return requested;
+  if (kind != BackendKind::schur) return PsdDirection::nesterov_todd;
+  Index largest_psd = 0;
+  for (const ConeSpec& cone : problem.cones)
+    if (cone.kind == ConeKind::psd) largest_psd = std::max(largest_psd, cone.dim);
+  return largest_psd >= kHkmDualMinOrder ? PsdDirection::hkm_dual : PsdDirection::nesterov_todd;
 }
 
 std::unique_ptr<KktBackend> make_kkt_backend(BackendKind kind, const ConicProblem& scaled_problem,

@@ -12,6 +12,7 @@
 #include <Eigen/SVD>
 
 #include "cones/cone.hpp"
+#include "cones/symmetric_congruence.hpp"
 #include "dense/lanczos.hpp"
 #include "dense/positive_definite.hpp"
 #include "dense/symmetric_eigen.hpp"
@@ -135,6 +136,8 @@ class PsdCone final : public Cone {
                       VectorRef lambda_s, VectorRef lambda_z,
                       InverseFactor inverse) const override {
     if (direction_ == PsdDirection::hkm) return update_hkm_scaling(s, z, block, lambda_s, lambda_z);
+    if (direction_ == PsdDirection::hkm_dual)
+      return update_hkm_dual_scaling(s, z, block, lambda_s, lambda_z);
     // Eigen's LLT, not dpotrf (dense/positive_definite.hpp), for the factors that enter the
     // iterates (these, kept for the step lengths, too): the endgames of SDPLIB gpp100, hinf5 and
     // hinf10 and of the weighted-Nyquist Q filter turned out sensitive to their rounding.
@@ -210,6 +213,36 @@ class PsdCone final : public Cone {
     return true;
   }
 
+  // hkm_dual: with S = Ls Ls', R = Ls makes W^{-T} s = svec(R^{-1} S R^{-T}) = e and
+  // W z = svec(Ls' Z Ls); H^{-1}(U) = (Z U V_inv + V_inv U Z) / 2 with V_inv = R^{-T} R^{-1} =
+  // S^{-1} (cone_scaling.hpp). Two Cholesky factorisations (both interior tests, kept for the
+  // step lengths), a triangular inverse and three triangular products: no eigenproblem.
+  bool update_hkm_dual_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
+                               VectorRef lambda_s, VectorRef lambda_z) const {
+    Matrix Z = smat(z, n_);
+    Eigen::LLT<Matrix> chol_s(smat(s, n_));
+    Eigen::LLT<Matrix> chol_z(Z);
+    if (chol_s.info() != Eigen::Success || chol_z.info() != Eigen::Success) return false;
+    PsdScaling w;
+    w.direction = PsdDirection::hkm_dual;
+    w.Ls = chol_s.matrixL();
+    Matrix ls_inv = Matrix::Identity(n_, n_);
+    w.Ls.triangularView<Eigen::Lower>().solveInPlace(ls_inv);
+    if (!ls_inv.allFinite()) return false;
+    w.R = w.Ls;
+    w.R_inv = ls_inv;
+    w.V_inv.noalias() = ls_inv.transpose().triangularView<Eigen::Upper>() * ls_inv;  // S^{-1}
+    w.V_inv = w.V_inv.selfadjointView<Eigen::Lower>();
+    Matrix z_ls = Z * w.Ls.triangularView<Eigen::Lower>();
+    Matrix scaled = w.Ls.transpose().triangularView<Eigen::Upper>() * z_ls;
+    lambda_z = svec(Matrix(0.5 * (scaled + scaled.transpose())));
+    lambda_s = svec(Matrix::Identity(n_, n_));
+    w.Lz = chol_z.matrixL();
+    w.Z = std::move(Z);
+    block = std::move(w);
+    return true;
+  }
+
   void jordan_product(ConstVectorRef u, ConstVectorRef v, VectorRef out) const override {
     // lambda o lambda, once per iteration: the NT lambda is diagonal, so no matrix product.
     if (is_diagonal_svec(u, n_) && is_diagonal_svec(v, n_)) {
@@ -222,7 +255,8 @@ class PsdCone final : public Cone {
       }
       return;
     }
-    // One factor diagonal (HKM's lambda_z = e): (U D + D U)_ij / 2 = U_ij (d_i + d_j) / 2.
+    // One factor diagonal (lambda_z = e for HKM, lambda_s = e for hkm_dual): (U D + D U)_ij / 2 =
+    // U_ij (d_i + d_j) / 2.
     const bool u_diagonal = is_diagonal_svec(u, n_);
     if (u_diagonal || is_diagonal_svec(v, n_)) {
       const Vector d = diagonal_of_svec(u_diagonal ? u : v, n_);
@@ -400,17 +434,20 @@ Matrix congruence_of(const PsdScaling& w, ScalingOperator op) {
 
 namespace {
 
-// HKM's H^{-1} would be a Lyapunov solve, which no backend for that direction applies.
-void require_nesterov_todd(const PsdScaling& w, const char* what) {
-  if (w.direction != PsdDirection::nesterov_todd)
-    throw std::logic_error(std::string("PSD scaling: ") + what +
-                           " is not formed for the HKM direction");
+// HKM's H^{-1} and hkm_dual's H would be Lyapunov solves, which no backend for those directions
+// applies.
+void require_formed(const PsdScaling& w, ScalingOperator op) {
+  if (w.direction == PsdDirection::hkm && op == ScalingOperator::H_inverse)
+    throw std::logic_error("PSD scaling: H^{-1} is not formed for the HKM direction");
+  if (w.direction == PsdDirection::hkm_dual && op == ScalingOperator::H)
+    throw std::logic_error("PSD scaling: H is not formed for the hkm_dual direction");
 }
 
 }  // namespace
 
 Eigen::MatrixXd inverse_gram_of_scaling(const PsdScaling& w) {
-  require_nesterov_todd(w, "H^{-1}");
+  if (w.direction == PsdDirection::hkm)
+    throw std::logic_error("PSD scaling: V^{-1} is not formed for the HKM direction");
   return w.V_inv.size() > 0 ? w.V_inv : gram_of_columns(Matrix(inverse_factor(w).transpose()));
 }
 
@@ -420,13 +457,29 @@ std::unique_ptr<Cone> make_psd_cone(Index order, PsdDirection direction) {
 
 void apply_scaling(const PsdScaling& w, ScalingOperator op, ConstVectorRef in, VectorRef out) {
   const Index n = w.R.rows();
-  if (op == ScalingOperator::H_inverse) require_nesterov_todd(w, "H^{-1}");
+  require_formed(w, op);
+  // HKM's H(U) = sym(S U V).
   if (w.direction == PsdDirection::hkm && op == ScalingOperator::H) {
-    Matrix su(n, n);
-    su.noalias() = w.S * smat(in, n);
+    Matrix left_u(n, n);
+    left_u.noalias() = w.S * smat(in, n);
     Matrix h(n, n);
-    h.noalias() = su * w.V;  // S U V; H(U) is its symmetric part
+    h.noalias() = left_u * w.V;
     out = svec(Matrix(0.5 * (h + h.transpose())));
+    return;
+  }
+  if (w.direction == PsdDirection::hkm_dual) {
+    // H^{-1}(U) = sym(Z U V_inv); the W maps are congruences with the triangular R = Ls, R^{-1}.
+    if (op == ScalingOperator::H_inverse) {
+      out = svec(symmetric_two_sided_product(w.Z, smat(in, n), w.V_inv));
+      return;
+    }
+    const bool inverse =
+        op == ScalingOperator::W_inverse || op == ScalingOperator::W_inverse_transpose;
+    const bool transposed = op == ScalingOperator::W || op == ScalingOperator::W_inverse;
+    const Matrix& r = inverse ? inverse_factor(w) : w.R;  // lower triangular
+    out = transposed
+              ? svec(triangular_congruence(Matrix(r.transpose()), Triangle::upper, smat(in, n)))
+              : svec(triangular_congruence(r, Triangle::lower, smat(in, n)));
     return;
   }
   const Matrix b = congruence_of(w, op);
@@ -435,12 +488,16 @@ void apply_scaling(const PsdScaling& w, ScalingOperator op, ConstVectorRef in, V
 
 // Entry ((i,j), (k,l)) of X -> (A X B' + B X A') / 2 in svec coordinates (i >= j, k >= l):
 //   sc_ij sc_kl (A_ik B_jl + A_il B_jk + B_ik A_jl + B_il A_jk) / 4,  sc = sqrt(2) off the
-// diagonal, 1 on it; a congruence X -> B X B' is A = B. HKM's H is A = S, B = V (symmetric).
+// diagonal, 1 on it; a congruence X -> B X B' is A = B. HKM's H is A = S, B = V (symmetric),
+// hkm_dual's H^{-1} A = Z, B = V_inv.
 Eigen::MatrixXd dense_scaling(const PsdScaling& w, ScalingOperator op) {
-  if (op == ScalingOperator::H_inverse) require_nesterov_todd(w, "H^{-1}");
-  const bool hkm_h = w.direction == PsdDirection::hkm && op == ScalingOperator::H;
-  const Matrix B = hkm_h ? w.V : congruence_of(w, op);
-  const Matrix& A = hkm_h ? w.S : B;
+  require_formed(w, op);
+  const bool hkm_dual_h_inv =
+      w.direction == PsdDirection::hkm_dual && op == ScalingOperator::H_inverse;
+  const bool two_sided = (w.direction == PsdDirection::hkm && op == ScalingOperator::H) ||
+                         hkm_dual_h_inv;  // both X -> (A X B + B X A) / 2
+  const Matrix B = hkm_dual_h_inv ? w.V_inv : two_sided ? w.V : congruence_of(w, op);
+  const Matrix& A = hkm_dual_h_inv ? w.Z : two_sided ? w.S : B;
   const Index n = B.rows();
   const Index size = svec_size(n);
   std::vector<Index> row_of(size), col_of(size);
@@ -458,10 +515,10 @@ Eigen::MatrixXd dense_scaling(const PsdScaling& w, ScalingOperator op) {
     for (Index p = 0; p < size; ++p) {
       const Index i = row_of[p], j = col_of[p];
       const double sp = i == j ? 1.0 : M_SQRT2;
-      out(p, q) = hkm_h ? 0.25 * sp * sq *
-                              (A(i, kk) * B(j, ll) + A(i, ll) * B(j, kk) + B(i, kk) * A(j, ll) +
-                               B(i, ll) * A(j, kk))
-                        : 0.5 * sp * sq * (B(i, kk) * B(j, ll) + B(i, ll) * B(j, kk));
+      out(p, q) = two_sided ? 0.25 * sp * sq *
+                                  (A(i, kk) * B(j, ll) + A(i, ll) * B(j, kk) + B(i, kk) * A(j, ll) +
+                                   B(i, ll) * A(j, kk))
+                            : 0.5 * sp * sq * (B(i, kk) * B(j, ll) + B(i, ll) * B(j, kk));
     }
   }
   return out;

@@ -1,5 +1,7 @@
 #pragma once
-// B X B' for symmetric X: the product the PSD scalings apply to every right-hand side.
+// The products the PSD scalings apply to every right-hand side, for symmetric X.
+#include <cstdint>
+
 #include <Eigen/Core>
 
 namespace qshape::solver::detail {
@@ -9,5 +11,18 @@ namespace qshape::solver::detail {
 // on its own SSE2 kernel, while the full products go to the BLAS (one order-130 GEMM: Eigen
 // 0.29 ms, OpenBLAS 0.12 ms here).
 Eigen::MatrixXd symmetric_congruence(const Eigen::MatrixXd& b, const Eigen::MatrixXd& x);
+
+enum class Triangle : std::uint8_t { lower, upper };
+
+// B X B' for B triangular (the triangle `shape` of b is read): B X, then B (B X)' = B X B', two
+// triangular products (dtrmm) of half the flops of two GEMMs; the lower triangle mirrored.
+Eigen::MatrixXd triangular_congruence(const Eigen::MatrixXd& b, Triangle shape,
+                                      const Eigen::MatrixXd& x);
+
+// (A X B + B X A) / 2 for symmetric A, B, X (both triangles filled). A X is formed as a product
+// with a sparse X when X has few nonzeros (the constraint matrices of max-cut, theta and
+// box-QP problems: O(n nnz) instead of a GEMM), so the cost is one or two GEMMs.
+Eigen::MatrixXd symmetric_two_sided_product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& x,
+                                            const Eigen::MatrixXd& b);
 
 }  // namespace qshape::solver::detail

@@ -12,7 +12,9 @@
 // lz = W z (ls = lz = lambda for NT; lz = e, ls = Lz' S Lz for HKM) the complementarity row is
 //     lz o (W^{-T} ds) + ls o (W dz) = ds_rhs,   ls o lz the scaled complementarity,
 // so ds = W'(lz \ ds_rhs) - H dz with H = W'(lz \ (ls o (W .))): U -> V U V for NT and
-// U -> (S U Z^{-1} + Z^{-1} U S) / 2 for HKM (cone_scaling.hpp).
+// U -> (S U Z^{-1} + Z^{-1} U S) / 2 for HKM (cone_scaling.hpp). The hkm_dual direction has
+// ls = e instead and forms H^{-1} only; there the same row reads dz = W^{-1}(ls \ ds_rhs) - H^{-1}
+// ds, and the KKT solves take their z-rows multiplied by H^{-1} (KktSolver::solve_inverse_z_rows).
 #include "engine/homogeneous_ipm.hpp"
 
 #include <algorithm>
@@ -97,6 +99,16 @@ bool HomogeneousIpm::factor() {
 void HomogeneousIpm::solve_constant_column() {
   const PhaseTimer timer(timings_.kkt_solve_s);
   const KktVector rhs{-scaled_.c, scaled_.b, scaled_.h};
+  if (kkt_->inverse_z_rows()) {
+    // H^{-1} rz of this factorisation, which both directions' right-hand sides use.
+    KktVector inverse_form{rhs.x, rhs.y, Vector(rhs.z.size())};
+    scaling_.apply(ScalingOperator::H_inverse, scaled_.h, inverse_form.z);
+    h_inverse_rz_.resize(res_.rz.size());
+    scaling_.apply(ScalingOperator::H_inverse, res_.rz, h_inverse_rz_);
+    kkt_->solve_inverse_z_rows(inverse_form, constant_);
+    constant_c_dx_ = scaled_.c.dot(constant_.x);
+    return;
+  }
   if (kkt_->primal_recovery() == PrimalRecovery::from_exact_rows) {
     kkt_->solve_without_x(rhs, scaled_.c, constant_, constant_c_dx_);
   } else {
@@ -105,10 +117,16 @@ void HomogeneousIpm::solve_constant_column() {
   }
 }
 
-// W'(lz \ ds_rhs): the complementarity target as it enters the Newton equations.
+// W'(lz \ ds_rhs): the complementarity target as it enters the Newton equations; with the
+// z-rows multiplied by H^{-1}, W^{-1}(ls \ ds_rhs) (equal to H^{-1} W'(lz \ ds_rhs)).
 Vector HomogeneousIpm::complementarity_term(const Vector& ds_rhs) const {
   const Index m = scaled_.num_cone_rows();
   Vector lambda_div(m), w_lambda_div(m);
+  if (kkt_->inverse_z_rows()) {
+    cones_.jordan_division(lambda_, ds_rhs, lambda_div);
+    scaling_.apply(ScalingOperator::W_inverse, lambda_div, w_lambda_div);
+    return w_lambda_div;
+  }
   cones_.jordan_division(lambda_z_, ds_rhs, lambda_div);
   scaling_.apply(ScalingOperator::W_transpose, lambda_div, w_lambda_div);
   return w_lambda_div;
@@ -126,13 +144,18 @@ Vector HomogeneousIpm::complementarity_term(const Vector& ds_rhs) const {
 void HomogeneousIpm::solve_direction(double eta, const Vector& w_lambda_div, double dkappa_rhs,
                                      DirectionParts parts, Direction& d) {
   const ConicProblem& P = scaled_;
-  const KktVector rhs{-eta * res_.rx, -eta * res_.ry, -eta * res_.rz - w_lambda_div};
+  const bool inverse_rows = kkt_->inverse_z_rows();
+  const KktVector rhs{-eta * res_.rx, -eta * res_.ry,
+                      -eta * (inverse_rows ? h_inverse_rz_ : res_.rz) - w_lambda_div};
   KktVector d2;
   double c_dx2 = 0.0;
   const bool x_from_rows = kkt_->primal_recovery() == PrimalRecovery::from_exact_rows;
   {
     const PhaseTimer timer(timings_.kkt_solve_s);
-    if (parts == DirectionParts::without_x || x_from_rows) {
+    if (inverse_rows) {
+      last_refinement_steps_ = kkt_->solve_inverse_z_rows(rhs, d2);
+      c_dx2 = P.c.dot(d2.x);
+    } else if (parts == DirectionParts::without_x || x_from_rows) {
       const int steps = kkt_->solve_without_x(rhs, P.c, d2, c_dx2);
       if (parts == DirectionParts::all) last_refinement_steps_ = steps;
     } else {
@@ -174,10 +197,17 @@ void HomogeneousIpm::solve_direction(double eta, const Vector& w_lambda_div, dou
 // W^{-T} ds = lz \ (-ls o lz - ls o W dz), for NT -lambda - W dz (Jordan division by lambda is
 // unique), which saves one product with the scaling per iteration; the two differ by the KKT
 // solve's residual only, which these heuristics do not feel.
+// The hkm_dual direction (lz not e) would need a Lyapunov solve for that division: there
+// W^{-T} ds comes from ds itself, which its predictor forms (DirectionParts::all).
 void HomogeneousIpm::scale_direction(Direction& d) const {
   const Index m = scaled_.num_cone_rows();
   d.dz_scaled.resize(m);
   scaling_.apply(ScalingOperator::W, d.dz, d.dz_scaled);
+  if (kkt_->inverse_z_rows()) {
+    d.ds_scaled.resize(m);
+    scaling_.apply(ScalingOperator::W_inverse_transpose, d.ds, d.ds_scaled);
+    return;
+  }
   if (cones_.nesterov_todd_only()) {
     d.ds_scaled = -lambda_ - d.dz_scaled;
     return;
@@ -237,12 +267,16 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
 
   // 3. Predictor (affine scaling) direction: targets ls o lz -> 0, tau kappa -> 0.
   // Its complementarity term W'(lz \ (-ls o lz)) = -W'ls is -s (W'W^{-T} s = s), so no
-  // product with W' is needed.
+  // product with W' is needed; with the z-rows multiplied by H^{-1}, W^{-1}(ls \ (-ls o lz)) =
+  // -W^{-1} lz = -z.
   const Index m = scaled_.num_cone_rows();
   Vector lambda_sq(m);
   cones_.jordan_product(lambda_, lambda_z_, lambda_sq);
   Direction affine;
-  solve_direction(1.0, -it_.s, -it_.tau * it_.kappa, DirectionParts::without_x, affine);
+  if (kkt_->inverse_z_rows())
+    solve_direction(1.0, -it_.z, -it_.tau * it_.kappa, DirectionParts::all, affine);
+  else
+    solve_direction(1.0, -it_.s, -it_.tau * it_.kappa, DirectionParts::without_x, affine);
   scale_direction(affine);
   double alpha_affine = 1.0;
   {
@@ -291,7 +325,7 @@ bool HomogeneousIpm::switch_to_dense_backend(int iteration) {
       backend_->name(), iteration, kkt_->last_residual());
   fallback_ = std::move(dense);
   backend_ = fallback_.get();
-  kkt_.emplace(scaled_, *backend_, options_);
+  kkt_.emplace(scaled_, *backend_, options_, direction_);
   return true;
 }
 

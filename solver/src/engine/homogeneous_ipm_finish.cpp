@@ -112,6 +112,7 @@ SolveResult HomogeneousIpm::finish(SolverStatus status, const std::string& messa
   result.status = status;
   result.iterations = iterations;
   result.backend = std::string(backend_->name());
+  result.psd_direction = direction_;
   result.history = std::move(history_);
   const UnscaledPoint u = unscale(equilibration_, it_);
   const Index n = problem_.num_variables(), p = problem_.num_equalities();

@@ -49,12 +49,13 @@ class HomogeneousIpm {
         start_(start),
         equilibration_(prepared.equilibration),
         scaled_(prepared.scaled),
-        cones_(scaled_.cones, options.psd_direction),
+        direction_(prepared.direction),
+        cones_(scaled_.cones, direction_),
         scaling_(scaled_.cones),
         lambda_(scaled_.num_cone_rows()),
         lambda_z_(scaled_.num_cone_rows()),
         backend_(prepared.backend.get()) {
-    kkt_.emplace(scaled_, *backend_, options_);
+    kkt_.emplace(scaled_, *backend_, options_, direction_);
   }
 
   SolveResult run();
@@ -95,6 +96,7 @@ class HomogeneousIpm {
   std::chrono::steady_clock::time_point start_;
   const Equilibration& equilibration_;
   const ConicProblem& scaled_;
+  PsdDirection direction_;  // resolved (PreparedProblem::direction)
   ConeSet cones_;
   ConeScaling scaling_;
   Vector lambda_;        // W^{-T} s (= W z for NT)
@@ -106,6 +108,7 @@ class HomogeneousIpm {
   Residuals res_;
   KktVector constant_;          // K0^{-1} (-c, b, h) for the current factorisation; x may be empty
   double constant_c_dx_ = 0.0;  // c' constant_.x
+  Vector h_inverse_rz_;         // H^{-1} res_.rz, with the z-rows multiplied by H^{-1} only
   std::vector<IterationRecord> history_;
   int last_refinement_steps_ = 0;
   // The iterate with the smallest max(primal residual, dual residual, relative gap), returned

@@ -1,6 +1,8 @@
 #include "engine/kkt_solver.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "backends/kkt_assembly.hpp"
@@ -69,8 +71,11 @@ int refine(const Options& options, double target, Solution& d, double& residual_
 }  // namespace
 
 KktSolver::KktSolver(const ConicProblem& scaled_problem, KktBackend& backend,
-                     const Options& options)
-    : problem_(scaled_problem), backend_(backend), options_(options) {}
+                     const Options& options, PsdDirection direction)
+    : problem_(scaled_problem),
+      backend_(backend),
+      options_(options),
+      inverse_z_rows_(direction == PsdDirection::hkm_dual) {}
 
 FactorStatus KktSolver::factor(const ConeScaling& scaling) {
   scaling_ = &scaling;
@@ -120,6 +125,11 @@ void KktSolver::residual(const KktVector& r, const KktVector& d, const PrimalPro
 }
 
 int KktSolver::solve(const KktVector& r, KktVector& d) {
+  if (inverse_z_rows_) {
+    KktVector inverse_form{r.x, r.y, Vector(r.z.size())};
+    scaling_->apply(ScalingOperator::H_inverse, r.z, inverse_form.z);
+    return solve_inverse_z_rows(inverse_form, d);
+  }
   backend_.solve(r.x, r.y, r.z, d.x, d.y, d.z);
   const double target = options_.refinement_rel_tol * (1.0 + norm_inf(r));
   double residual_norm = 0.0;
@@ -134,10 +144,44 @@ int KktSolver::solve(const KktVector& r, KktVector& d) {
   return steps;
 }
 
+int KktSolver::solve_inverse_z_rows(const KktVector& r, KktVector& d) {
+  if (!inverse_z_rows_)
+    throw std::logic_error("KktSolver::solve_inverse_z_rows: not the hkm_dual direction");
+  auto backend_solve = [&](const KktVector& rhs, KktVector& out) {
+    if (!backend_.solve_inverse_z_rows(rhs.x, rhs.y, rhs.z, out.x, out.y, out.z))
+      throw std::invalid_argument(
+          "options.psd_direction: hkm-dual needs a backend that solves with H^{-1} alone "
+          "(KktBackend::solve_inverse_z_rows); the " +
+          std::string(backend_.name()) + " backend does not");
+  };
+  backend_solve(r, d);
+  const double target = options_.refinement_rel_tol * (1.0 + norm_inf(r));
+  double residual_norm = 0.0;
+  const int steps = refine(
+      options_, target, d, residual_norm,
+      [&](const KktVector& e, KktVector& c) {
+        backend_solve(e, c);
+        return true;
+      },
+      [&](const KktVector& candidate, KktVector& e) {
+        // The z-rows dz = H^{-1} G dx - qz hold by construction: the x and y rows only.
+        e.x = r.x - (problem_.A.transpose() * candidate.y + problem_.G.transpose() * candidate.z);
+        e.y = r.y - problem_.A * candidate.x;
+        e.z = Vector::Zero(r.z.size());
+      });
+  last_residual_ = residual_norm / (1.0 + norm_inf(r));
+  return steps;
+}
+
 // solve() with PrimalProducts in place of d.x: the residuals from them, the corrections by
 // further solves without x, whose products add up as the solutions do.
 int KktSolver::solve_without_x(const KktVector& r, const Vector& c, KktVector& d, double& c_dx) {
   ImplicitSolution solution;
+  if (inverse_z_rows_) {
+    const int steps = solve(r, d);
+    c_dx = c.dot(d.x);
+    return steps;
+  }
   const bool exact_rows_are_cones = exact_cone_rows() == backend_.rows_satisfied_by_construction();
   if (!exact_rows_are_cones ||
       !backend_.solve_without_x(r.x, r.y, r.z, c, solution.products, solution.d.y, solution.d.z)) {

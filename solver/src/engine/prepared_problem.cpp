@@ -51,6 +51,8 @@ std::unique_ptr<PreparedProblem> prepare(const ConicProblem& problem, const Opti
   }
   equilibrate_into(*prepared, options);
   prepared->kind = resolve_kind(prepared->problem(), options);
+  prepared->direction =
+      resolve_psd_direction(prepared->problem(), prepared->kind, options.psd_direction);
   new_backend(*prepared, options);
   return prepared;
 }
@@ -68,6 +70,7 @@ void refresh(PreparedProblem& prepared, const Options& options, bool matrices_ch
   const BackendKind kind = resolve_kind(prepared.problem(), options);
   if (kind != prepared.kind) {
     prepared.kind = kind;
+    prepared.direction = resolve_psd_direction(prepared.problem(), kind, options.psd_direction);
     new_backend(prepared, options);
     return;
   }

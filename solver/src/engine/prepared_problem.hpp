@@ -25,7 +25,9 @@ struct PreparedProblem {
   // and never moved after prepare().
   ConicProblem scaled;
   BackendKind kind = BackendKind::automatic;  // the resolved kind (never automatic)
-  std::unique_ptr<KktBackend> backend;        // analysed on `scaled`
+  // The resolved search direction (resolve_psd_direction; never automatic).
+  PsdDirection direction = PsdDirection::nesterov_todd;
+  std::unique_ptr<KktBackend> backend;  // analysed on `scaled`
 };
 
 // Whether prepare() copies the problem: always (the Solver object, which owns and updates it),

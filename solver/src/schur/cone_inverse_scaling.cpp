@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cones/cone.hpp"
+#include "cones/symmetric_congruence.hpp"
 
 namespace qshape::solver::schur {
 namespace {
@@ -36,9 +37,17 @@ void inverse_scalings_from(const ConeScaling& scaling, std::vector<ConeInverseSc
         s.core.setConstant(1, 1, 2.0 * inv_eta2);
         break;
       }
-      case ConeKind::psd:
-        s.congruence = detail::inverse_gram_of_scaling(scaling.psd(k));
+      case ConeKind::psd: {
+        const PsdScaling& w = scaling.psd(k);
+        if (w.direction == PsdDirection::hkm_dual) {
+          s.congruence = w.Z;
+          s.congruence_right = w.V_inv;
+        } else {
+          s.congruence = detail::inverse_gram_of_scaling(w);
+          s.congruence_right.resize(0, 0);
+        }
         break;
+      }
     }
   }
 }
@@ -67,6 +76,9 @@ void check_inverse_scalings(const std::vector<ConeSpec>& cones,
       case ConeKind::psd:
         require_size(s.congruence.rows() == n && s.congruence.cols() == n, k, "congruence",
                      dim + " x " + dim);
+        require_size(s.congruence_right.size() == 0 ||
+                         (s.congruence_right.rows() == n && s.congruence_right.cols() == n),
+                     k, "congruence_right", "empty or " + dim + " x " + dim);
         break;
     }
   }
@@ -93,8 +105,12 @@ void apply_inverse_scaling(const std::vector<ConeSpec>& cones,
       case ConeKind::psd: {
         const Eigen::MatrixXd& v = s.congruence;
         const Eigen::MatrixXd f = smat(x, cones[k].dim);
-        const Eigen::MatrixXd vfv = v * f * v;
-        y = svec(vfv);
+        if (s.congruence_right.size() == 0) {
+          const Eigen::MatrixXd vfv = v * f * v;
+          y = svec(vfv);
+        } else {
+          y = svec(detail::symmetric_two_sided_product(v, f, s.congruence_right));
+        }
         break;
       }
     }

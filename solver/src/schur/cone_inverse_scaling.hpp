@@ -8,7 +8,10 @@
 //   - second_order: H = diag(diagonal) + U C U', U = low_rank (dim x r), C = core (r x r,
 //                   symmetric, possibly indefinite). The NT scaling of Q^n has r <= 2.
 //   - psd:          H svec(F) = svec(V F V) with V = congruence (dim x dim, symmetric), so that
-//                   svec(F_i)' H svec(F_j) = <F_i, V F_j V> = trace(F_i V F_j V).
+//                   svec(F_i)' H svec(F_j) = <F_i, V F_j V> = trace(F_i V F_j V); or, with a
+//                   second symmetric matrix R = congruence_right (the hkm_dual direction, V = Z,
+//                   R = S^{-1}), H svec(F) = svec((V F R + R F V) / 2) and
+//                   svec(F_i)' H svec(F_j) = trace(F_i V F_j R) (symmetric in i, j by cyclicity).
 #include <vector>
 
 #include "qshape/solver/cone_scaling.hpp"
@@ -21,13 +24,17 @@ struct ConeInverseScaling {
   Eigen::MatrixXd low_rank;    // second_order: dim x r (r may be 0)
   Eigen::MatrixXd core;        // second_order: r x r
   Eigen::MatrixXd congruence;  // psd: V, dim x dim
+  // psd: R, dim x dim, or empty for R = V (the NT direction).
+  Eigen::MatrixXd congruence_right;
 };
 
 // The engine's NT scaling (cone_scaling.hpp) in this form, reusing out's storage:
 //   nonnegative:  H^{-1} = diag(1 / w^2);
 //   second_order: H^{-1} = eta^{-2} (2 (J w_bar)(J w_bar)' - J): diagonal -J / eta^2,
 //                 low_rank = J w_bar, core = 2 / eta^2;
-//   psd:          H^{-1} svec(U) = svec(V_inv U V_inv): congruence = V_inv.
+//   psd:          H^{-1} svec(U) = svec(V_inv U V_inv): congruence = V_inv; for hkm_dual
+//                 H^{-1} svec(U) = svec((Z U S^{-1} + S^{-1} U Z) / 2): congruence = Z,
+//                 congruence_right = S^{-1} (PsdScaling::Z and V_inv).
 void inverse_scalings_from(const ConeScaling& scaling, std::vector<ConeInverseScaling>& out);
 
 // Throws std::invalid_argument naming `scalings[k].<field>` when the data does not fit the cones.

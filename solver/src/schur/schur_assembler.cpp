@@ -30,9 +30,12 @@ void SchurAssembler::assemble(const std::vector<ConeInverseScaling>& scalings, E
   for (const PsdBlockPlan& block : structure_.psd) {
     if (block.constraints.empty()) continue;
     // The kernels read V from either triangle; symmetrise once so that they agree exactly.
-    const Eigen::MatrixXd& v = scalings[static_cast<std::size_t>(block.cone)].congruence;
-    symmetric_v_ = 0.5 * (v + v.transpose());
-    accumulate_psd_block(block, symmetric_v_, workspace_, m);
+    const ConeInverseScaling& s = scalings[static_cast<std::size_t>(block.cone)];
+    symmetric_v_ = 0.5 * (s.congruence + s.congruence.transpose());
+    const bool two_sided = s.congruence_right.size() > 0;
+    if (two_sided) symmetric_right_ = 0.5 * (s.congruence_right + s.congruence_right.transpose());
+    accumulate_psd_block(block, symmetric_v_, two_sided ? &symmetric_right_ : nullptr, workspace_,
+                         m);
   }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The reduced Schur complement of the KKT system, SDPA/CSDP style:
 //     M = G' (W'W)^{-1} G = sum over cones k of G_k' H_k G_k,
-// with M_ij = <F_i, V F_j V> on a PSD block (F_j = smat of column j's rows in the block).
+// with M_ij = <F_i, V F_j V> on a PSD block (F_j = smat of column j's rows in the block), or
+// <F_i, V F_j R> for a two-sided inverse scaling (cone_inverse_scaling.hpp).
 // The structure of G is analysed once; assemble() forms M for new scalings each iteration,
 // touching only block/constraint pairs that have entries and only the lower triangle.
 #include <vector>
@@ -46,6 +47,7 @@ class SchurAssembler {
   FormulaCostModel model_;
   PsdWorkspace workspace_;
   Eigen::MatrixXd symmetric_v_;
+  Eigen::MatrixXd symmetric_right_;
 };
 
 }  // namespace qshape::solver::schur

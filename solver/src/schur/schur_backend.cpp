@@ -93,11 +93,35 @@ void SchurBackend::solve(const Vector& rx, const Vector& ry, const Vector& rz, V
                          Vector& dy, Vector& dz) {
   if (!factored_) throw std::logic_error("SchurBackend::solve: no successful factor()");
   const ConicProblem& p = *problem_;
-  const std::vector<ConeSpec>& cones = p.cones;
   // Right-hand side of the reduced system: rx + G' H^{-1} rz.
-  apply_inverse_scaling(cones, inverse_, rz, work_rows_);
+  apply_inverse_scaling(p.cones, inverse_, rz, work_rows_);
   Vector r1 = rx;
   r1.noalias() += p.G.transpose() * work_rows_;
+  solve_reduced_x_y(r1, ry, dx, dy);
+  // dz = H^{-1} (G dx - rz): one product with H^{-1} of the difference, whose rounding the
+  // endgames of the NT direction were tuned on.
+  const Vector g_dx = p.G * dx - rz;
+  dz.resize(p.num_cone_rows());
+  apply_inverse_scaling(p.cones, inverse_, g_dx, dz);
+}
+
+bool SchurBackend::solve_inverse_z_rows(const Vector& rx, const Vector& ry, const Vector& qz,
+                                        Vector& dx, Vector& dy, Vector& dz) {
+  if (!factored_)
+    throw std::logic_error("SchurBackend::solve_inverse_z_rows: no successful factor()");
+  const ConicProblem& p = *problem_;
+  Vector r1 = rx;
+  r1.noalias() += p.G.transpose() * qz;
+  solve_reduced_x_y(r1, ry, dx, dy);
+  const Vector g_dx = p.G * dx;
+  dz.resize(p.num_cone_rows());
+  apply_inverse_scaling(p.cones, inverse_, g_dx, dz);
+  dz -= qz;
+  return true;
+}
+
+void SchurBackend::solve_reduced_x_y(const Vector& r1, const Vector& ry, Vector& dx,
+                                     Vector& dy) const {
   dx = m_factor_.solve(r1);
   if (dense_a_.rows() > 0) {
     // S dy = A (M + dp I)^{-1} r1 - ry, then dx = (M + dp I)^{-1} (r1 - A' dy).
@@ -106,10 +130,6 @@ void SchurBackend::solve(const Vector& rx, const Vector& ry, const Vector& rz, V
   } else {
     dy.resize(0);
   }
-  // dz = H^{-1} (G dx - rz).
-  Vector g_dx = p.G * dx - rz;
-  dz.resize(p.num_cone_rows());
-  apply_inverse_scaling(cones, inverse_, g_dx, dz);
 }
 
 }  // namespace schur

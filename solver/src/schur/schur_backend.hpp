@@ -30,6 +30,10 @@ class SchurBackend final : public KktBackend {
   FactorStatus factor(const ConeScaling& scaling, const Regularization& reg) override;
   void solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx, Vector& dy,
              Vector& dz) override;
+  // The same system with its z-rows given as qz = H^{-1} rz (the hkm_dual direction): no product
+  // with H^{-1} for the right-hand side, dz = H^{-1} G dx - qz.
+  bool solve_inverse_z_rows(const Vector& rx, const Vector& ry, const Vector& qz, Vector& dx,
+                            Vector& dy, Vector& dz) override;
   Regularization used_regularization() const override { return used_; }
   // solve() takes dz = H^{-1} (G dx - rz) on every cone row, so G dx - H dz = rz holds by
   // construction there, up to the rounding of H H^{-1}. With a PSD block of order >=
@@ -48,6 +52,8 @@ class SchurBackend final : public KktBackend {
  private:
   // One attempt at the numeric factorisation with `reg`; false on a bad or tiny pivot.
   bool factor_with(const Regularization& reg);
+  // dx, dy of the reduced system for its right-hand side (r1, ry).
+  void solve_reduced_x_y(const Vector& r1, const Vector& ry, Vector& dx, Vector& dy) const;
 
   FormulaCostModel model_;
   const ConicProblem* problem_ = nullptr;
@@ -60,7 +66,7 @@ class SchurBackend final : public KktBackend {
   Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> s_factor_;
   Regularization used_;
   bool factored_ = false;
-  Vector work_rows_;      // m: H^{-1} rz, then G dx - rz
+  Vector work_rows_;      // m: H^{-1} rz
   Index exact_rows_ = 0;  // rows_satisfied_by_construction()
 };
 

@@ -3,7 +3,7 @@
 //
 // Convention (as CVXOPT): W is the NT scaling with
 //     W z = W^{-T} s = lambda        (lambda: the scaled point),
-// except in the PSD blocks of the HKM direction, where W z = e and W^{-T} s differ (below);
+// except in the PSD blocks of the HKM directions, where one of W z and W^{-T} s is e (below);
 // and H := W'W maps z to s (H z = s), H^{-1} = W^{-1} W^{-T}. The KKT matrix of every
 // iteration has -H as its (z, z) block (see kkt_backend.hpp); eliminating dz gives
 //     dz = H^{-1} (G dx - rz),   M = G' H^{-1} G = sum_k G_k' H_k^{-1} G_k.
@@ -33,6 +33,11 @@
 //                    H svec(U)      = svec((S U V + V U S) / 2)   (H Z = S still holds),
 //                    while H^{-1} (a Lyapunov solve) is not available. Then
 //                    svec(A_i)' H svec(A_j) = trace(A_i S A_j Z^{-1}), the HKM Schur entry.
+//   psd, hkm_dual:   the roles exchanged: R = Ls with S = Ls Ls', so that W^{-T} S = I and
+//                    W Z = Ls' Z Ls; V = R R' = S, V_inv = S^{-1}, and
+//                    H^{-1} svec(U) = svec((Z U V_inv + V_inv U Z) / 2)   (H^{-1} S = Z),
+//                    while H is not available. svec(F_i)' H^{-1} svec(F_j) =
+//                    trace(F_i Z F_j S^{-1}), CSDP's Schur entry for SDPA files (X = Z).
 #include <cstdint>
 #include <variant>
 #include <vector>
@@ -70,6 +75,8 @@ struct PsdScaling {
   // HKM only: the slack S = smat(s) of H(U) = (S U V + V U S) / 2 (V = Z^{-1}); empty for NT,
   // whose H(U) = V U V is the same formula with S = V.
   Eigen::MatrixXd S;
+  // hkm_dual only: Z = smat(z) of H^{-1}(U) = (Z U V_inv + V_inv U Z) / 2 (V_inv = S^{-1}).
+  Eigen::MatrixXd Z;
 };
 
 // Whether a scaling update forms R^{-1} of its PSD blocks. Only W^{-1}, W^{-T} and H^{-1} need

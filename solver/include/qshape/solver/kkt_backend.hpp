@@ -108,6 +108,17 @@ class KktBackend {
   // Whether factor() and solve() apply W^{-1}, W^{-T} or H^{-1} of the PSD blocks, and so need
   // R^{-1} from the engine's scaling update (cone_scaling.hpp). Default: formed.
   virtual InverseFactor inverse_factor() const { return InverseFactor::formed; }
+  // The system with its z-rows given multiplied by H^{-1}:
+  //     A'dy + G'dz = rx,   A dx = ry,   H^{-1} G dx - dz = qz   (K0 with rz = H qz),
+  // for the directions that form H^{-1} but not H (PsdDirection::hkm_dual). A backend that offers
+  // it returns true and takes dz = H^{-1} G dx - qz, so that the z-rows hold by construction and
+  // the refinement checks the x and y rows only. Default false: not offered.
+  virtual bool solve_inverse_z_rows(const Vector& rx, const Vector& ry, const Vector& qz,
+                                    Vector& dx, Vector& dy, Vector& dz) {
+    static_cast<void>(rx), static_cast<void>(ry), static_cast<void>(qz);
+    static_cast<void>(dx), static_cast<void>(dy), static_cast<void>(dz);
+    return false;
+  }
   // (dy, dz) of solve() and, in place of dx, its PrimalProducts with the c given here, for a
   // backend that gets them cheaper than dx itself. Default false: not offered (the engine then
   // calls solve()).
@@ -130,9 +141,20 @@ class KktBackend {
 BackendKind select_backend(const ConicProblem& problem,
                            const StructureDescription* known_structure = nullptr);
 // The same for the PSD direction `direction`: hkm replaces dense and schur, which apply W^{-T}
-// or H^{-1} (not formed by HKM), by sparse_ldl.
+// or H^{-1} (not formed by HKM), by sparse_ldl; hkm_dual (H^{-1} formed, H not) takes schur.
 BackendKind select_backend(const ConicProblem& problem, const StructureDescription* known_structure,
                            PsdDirection direction);
+
+// The direction a solve takes for `requested` on a backend of kind `kind` (never automatic):
+// requested itself unless it is automatic; then hkm_dual on the schur backend when the largest
+// PSD block has order >= kHkmDualMinOrder, nesterov_todd otherwise. Measured on SDPLIB (bench/):
+// from about that order the NT iteration's eigenproblem and its two dozen GEMMs of the block
+// order dominate, and hkm_dual (Cholesky factors and products only) took arch0, mcp250-2,
+// mcp500-1, maxG11, theta4 and gpp250-1 1.1-2.3x faster, arch0 to optimal instead of
+// almost_optimal; below it NT was as fast and more robust (gpp100, qap8, truss7).
+inline constexpr Index kHkmDualMinOrder = 150;
+PsdDirection resolve_psd_direction(const ConicProblem& problem, BackendKind kind,
+                                   PsdDirection requested);
 
 // Builds (but does not analyze) the backend of this kind: select_backend() for automatic,
 // options.custom_backend for custom (std::invalid_argument if it is empty or returns null).

@@ -75,7 +75,10 @@ struct Options {
   // Search direction in the PSD blocks (psd_direction.hpp). hkm needs a backend that applies H
   // itself: sparse_ldl, diagonal_sum or custom (automatic picks among them); dense and schur
   // apply W^{-T} or H^{-1}, which HKM does not form, and automatic's dense fallback is off.
-  PsdDirection psd_direction = PsdDirection::nesterov_todd;
+  // hkm_dual forms H^{-1} but not H: it needs the schur backend (automatic picks it) or a custom
+  // one that offers KktBackend::solve_inverse_z_rows.
+  // automatic (the default) resolves per problem (resolve_psd_direction, kkt_backend.hpp).
+  PsdDirection psd_direction = PsdDirection::automatic;
 
   int verbosity = 0;                   // 0 silent, 1 one log line per iteration and a summary
   std::ostream* log_stream = nullptr;  // log destination; nullptr -> std::cerr (verbosity > 0)

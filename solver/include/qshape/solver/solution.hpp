@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "qshape/solver/problem.hpp"
+#include "qshape/solver/psd_direction.hpp"
 #include "qshape/solver/status.hpp"
 
 namespace qshape::solver {
@@ -69,9 +70,11 @@ struct SolveResult {
   std::array<double, 6> dimacs_errors{};
   std::vector<IterationRecord> history;
   std::string backend;  // KktBackend::name() of the backend used
+  // The PSD search direction taken (Options::psd_direction resolved; never automatic).
+  PsdDirection psd_direction = PsdDirection::nesterov_todd;
   std::string message;  // why it stopped, in words
 
-  // One line: status, objectives, iterations, time, max DIMACS error, backend.
+  // One line: status, objectives, iterations, time, max DIMACS error, backend (direction).
   std::string brief_report() const;
   // Several lines: the brief report plus every DIMACS error, the time by phase and the message.
   std::string full_report() const;
