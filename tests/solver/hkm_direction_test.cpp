@@ -65,14 +65,22 @@ SolveResult solve_with(const ConicProblem& problem, PsdDirection direction, Back
 
 }  // namespace
 
-TEST_CASE("HKM scaling: the maps of cone_scaling.hpp from S and Z^-1", "[solver][hkm]") {
+// Both HKM directions: hkm has W z = e and H(U) = sym(S U Z^{-1}) (H^{-1} not formed); hkm_dual
+// exchanges the roles of s and z, W^{-T} s = e and H^{-1}(U) = sym(Z U S^{-1}) (H not formed).
+TEST_CASE("HKM scalings: the maps of cone_scaling.hpp from an explicit inverse", "[solver][hkm]") {
+  const PsdDirection direction = GENERATE(PsdDirection::hkm, PsdDirection::hkm_dual);
+  const bool dual = direction == PsdDirection::hkm_dual;
+  CAPTURE(to_string(direction));
   std::mt19937 rng(20261221);
   const std::vector<ConeSpec> cones{ConeSpec{ConeKind::psd, 5}, ConeSpec{ConeKind::second_order, 4},
                                     ConeSpec{ConeKind::nonnegative, 2}, ConeSpec{ConeKind::psd, 3}};
+  // The operator each direction forms, the one it does not, and the scaled point that is e.
+  const ScalingOperator formed = dual ? ScalingOperator::H_inverse : ScalingOperator::H;
+  const ScalingOperator missing = dual ? ScalingOperator::H : ScalingOperator::H_inverse;
   for (int trial = 0; trial < 4; ++trial) {
     const Vector s = random_interior(cones, rng), z = random_interior(cones, rng);
     Vector ls, lz, lambda_nt;
-    const ConeScaling hkm = psd_direction_scaling(cones, PsdDirection::hkm, s, z, ls, lz);
+    const ConeScaling hkm = psd_direction_scaling(cones, direction, s, z, ls, lz);
     nt_scaling(cones, s, z, lambda_nt);  // the NT lambda of the other cones
     const Index m = s.size();
     auto apply = [&](ScalingOperator op, const Vector& v) {
@@ -81,13 +89,18 @@ TEST_CASE("HKM scaling: the maps of cone_scaling.hpp from S and Z^-1", "[solver]
       return out;
     };
     const double scale = 1.0 + s.norm() + z.norm();
-    // W z = lz, W^{-T} s = ls, H z = s (as for NT), W'W^{-T} = I.
+    // W z = lz, W^{-T} s = ls, H z = s (H^{-1} s = z), W'W^{-T} = I and W^{-1} W = I.
     CHECK((apply(ScalingOperator::W, z) - lz).norm() < 1e-11 * scale);
     CHECK((apply(ScalingOperator::W_inverse_transpose, s) - ls).norm() < 1e-11 * scale);
-    CHECK((apply(ScalingOperator::H, z) - s).norm() < 1e-10 * scale);
+    if (dual)
+      CHECK((apply(ScalingOperator::H_inverse, s) - z).norm() < 1e-10 * scale);
+    else
+      CHECK((apply(ScalingOperator::H, z) - s).norm() < 1e-10 * scale);
     const Vector u = random_vector(m, rng);
     CHECK((apply(ScalingOperator::W_transpose, apply(ScalingOperator::W_inverse_transpose, u)) - u)
               .norm() < 1e-10 * u.norm());
+    CHECK((apply(ScalingOperator::W_inverse, apply(ScalingOperator::W, u)) - u).norm() <
+          1e-10 * u.norm());
     Index offset = 0;
     for (std::size_t k = 0; k < cones.size(); ++k) {
       const Index size = cones[k].size();
@@ -100,25 +113,26 @@ TEST_CASE("HKM scaling: the maps of cone_scaling.hpp from S and Z^-1", "[solver]
         continue;
       }
       const Index n = cones[k].dim;
-      CHECK((block(lz) - svec(Eigen::MatrixXd::Identity(n, n))).norm() < 1e-12 * scale);
-      // <A, H B> = trace(A S B Z^{-1}), with Z^{-1} by an LU inverse; the dense block agrees.
-      const Eigen::MatrixXd S = smat(block(s), n);
-      const Eigen::MatrixXd Zi = smat(block(z), n).partialPivLu().inverse();
-      const Eigen::MatrixXd H = hkm.dense_block(k, ScalingOperator::H);
+      CHECK((block(dual ? ls : lz) - svec(Eigen::MatrixXd::Identity(n, n))).norm() < 1e-12 * scale);
+      // hkm: <A, H B> = trace(A S B Z^{-1}); hkm_dual: <A, H^{-1} B> = trace(A Z B S^{-1}); the
+      // inverse by LU. The dense block agrees.
+      const Eigen::MatrixXd left = smat(block(dual ? z : s), n);
+      const Eigen::MatrixXd right = smat(block(dual ? s : z), n).partialPivLu().inverse();
+      const Eigen::MatrixXd H = hkm.dense_block(k, formed);
       for (int pair = 0; pair < 3; ++pair) {
         const Eigen::MatrixXd A = smat(random_vector(size, rng), n);
         const Eigen::MatrixXd B = smat(random_vector(size, rng), n);
-        const double expected = (A * S * B * Zi).trace();
+        const double expected = (A * left * B * right).trace();
         CHECK(svec(A).dot(H * svec(B)) == Approx(expected).margin(1e-10 * scale * scale));
         Vector hb(size);
-        hkm.apply_block(k, ScalingOperator::H, svec(B), hb);
+        hkm.apply_block(k, formed, svec(B), hb);
         CHECK((H * svec(B) - hb).norm() < 1e-11 * scale * scale * svec(B).norm());
       }
       CHECK((H - H.transpose()).norm() < 1e-12 * H.norm());
       CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff() > 0.0);
+      // The other one would be a Lyapunov solve: not formed.
       Vector out(size);
-      CHECK_THROWS_AS(hkm.apply_block(k, ScalingOperator::H_inverse, block(s), out),
-                      std::logic_error);
+      CHECK_THROWS_AS(hkm.apply_block(k, missing, block(s), out), std::logic_error);
       offset += size;
     }
   }

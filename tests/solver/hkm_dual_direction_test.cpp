@@ -1,15 +1,14 @@
-// The hkm_dual direction of the PSD blocks (psd_direction.hpp): its scaling against the formulas
-// of cone_scaling.hpp computed here from Z and an LU inverse of S, the Schur backend's solves in
-// the form with H^{-1}-multiplied z-rows against the dense K0 built from that H^{-1}, and whole
-// solves (generated problems with a planted optimum, SDPLIB with its published optima) against
-// the NT direction.
+// The hkm_dual direction of the PSD blocks (psd_direction.hpp; its scaling is checked with HKM's
+// in hkm_direction_test.cpp): the Schur backend's solves in the form with H^{-1}-multiplied
+// z-rows against the dense K0 built from that H^{-1}, whole solves (generated problems with a
+// planted optimum, SDPLIB with its published optima) against the NT direction, and the
+// automatic choice of the direction.
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <stdexcept>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <catch2/catch.hpp>
@@ -34,64 +33,6 @@ SolveResult solve_with(const ConicProblem& problem, PsdDirection direction, Back
 }
 
 }  // namespace
-
-TEST_CASE("hkm_dual scaling: the maps of cone_scaling.hpp from Z and S^-1", "[solver][hkm]") {
-  std::mt19937 rng(20261224);
-  const std::vector<ConeSpec> cones{ConeSpec{ConeKind::psd, 5}, ConeSpec{ConeKind::second_order, 4},
-                                    ConeSpec{ConeKind::nonnegative, 2}, ConeSpec{ConeKind::psd, 3}};
-  for (int trial = 0; trial < 4; ++trial) {
-    const Vector s = random_interior(cones, rng), z = random_interior(cones, rng);
-    Vector ls, lz, lambda_nt;
-    const ConeScaling dual = psd_direction_scaling(cones, PsdDirection::hkm_dual, s, z, ls, lz);
-    nt_scaling(cones, s, z, lambda_nt);
-    const Index m = s.size();
-    auto apply = [&](ScalingOperator op, const Vector& v) {
-      Vector out(m);
-      dual.apply(op, v, out);
-      return out;
-    };
-    const double scale = 1.0 + s.norm() + z.norm();
-    // W z = lz, W^{-T} s = ls, H^{-1} s = z, W^{-1} W = I.
-    CHECK((apply(ScalingOperator::W, z) - lz).norm() < 1e-11 * scale);
-    CHECK((apply(ScalingOperator::W_inverse_transpose, s) - ls).norm() < 1e-11 * scale);
-    CHECK((apply(ScalingOperator::H_inverse, s) - z).norm() < 1e-10 * scale);
-    const Vector u = random_vector(m, rng);
-    CHECK((apply(ScalingOperator::W_inverse, apply(ScalingOperator::W, u)) - u).norm() <
-          1e-10 * u.norm());
-    Index offset = 0;
-    for (std::size_t k = 0; k < cones.size(); ++k) {
-      const Index size = cones[k].size();
-      const auto block = [&](const Vector& v) { return v.segment(offset, size); };
-      if (cones[k].kind != ConeKind::psd) {
-        CHECK((block(lz) - block(lambda_nt)).norm() < 1e-14 * scale);
-        CHECK((block(ls) - block(lambda_nt)).norm() < 1e-14 * scale);
-        offset += size;
-        continue;
-      }
-      const Index n = cones[k].dim;
-      CHECK((block(ls) - svec(Eigen::MatrixXd::Identity(n, n))).norm() < 1e-12 * scale);
-      // <A, H^{-1} B> = trace(A Z B S^{-1}), with S^{-1} by an LU inverse; the dense block agrees.
-      const Eigen::MatrixXd Z = smat(block(z), n);
-      const Eigen::MatrixXd Si = smat(block(s), n).partialPivLu().inverse();
-      const Eigen::MatrixXd H_inv = dual.dense_block(k, ScalingOperator::H_inverse);
-      for (int pair = 0; pair < 3; ++pair) {
-        const Eigen::MatrixXd A = smat(random_vector(size, rng), n);
-        const Eigen::MatrixXd B = smat(random_vector(size, rng), n);
-        const double expected = (A * Z * B * Si).trace();
-        CHECK(svec(A).dot(H_inv * svec(B)) == Approx(expected).margin(1e-10 * scale * scale));
-        Vector hb(size);
-        dual.apply_block(k, ScalingOperator::H_inverse, svec(B), hb);
-        CHECK((H_inv * svec(B) - hb).norm() < 1e-11 * scale * scale * svec(B).norm());
-      }
-      CHECK((H_inv - H_inv.transpose()).norm() < 1e-12 * H_inv.norm());
-      CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H_inv).eigenvalues().minCoeff() > 0.0);
-      // Its H would be a Lyapunov solve: not formed.
-      Vector out(size);
-      CHECK_THROWS_AS(dual.apply_block(k, ScalingOperator::H, block(z), out), std::logic_error);
-      offset += size;
-    }
-  }
-}
 
 // K0 = [0 A' G'; A 0 0; G 0 -H] with H = (H^{-1})^{-1} from the dense blocks: the solution of
 // solve_inverse_z_rows(rx, ry, qz) must solve K0 d = (rx, ry, H qz).

@@ -100,11 +100,8 @@ void HomogeneousIpm::solve_constant_column() {
   const PhaseTimer timer(timings_.kkt_solve_s);
   const KktVector rhs{-scaled_.c, scaled_.b, scaled_.h};
   if (kkt_->inverse_z_rows()) {
-    // H^{-1} rz of this factorisation, which both directions' right-hand sides use.
     KktVector inverse_form{rhs.x, rhs.y, Vector(rhs.z.size())};
     scaling_.apply(ScalingOperator::H_inverse, scaled_.h, inverse_form.z);
-    h_inverse_rz_.resize(res_.rz.size());
-    scaling_.apply(ScalingOperator::H_inverse, res_.rz, h_inverse_rz_);
     kkt_->solve_inverse_z_rows(inverse_form, constant_);
     constant_c_dx_ = scaled_.c.dot(constant_.x);
     return;
@@ -115,6 +112,14 @@ void HomogeneousIpm::solve_constant_column() {
     kkt_->solve(rhs, constant_);
     constant_c_dx_ = scaled_.c.dot(constant_.x);
   }
+}
+
+// H^{-1} rz at the current scaling: the residual part of both directions' right-hand sides when
+// the z-rows are multiplied by H^{-1}.
+void HomogeneousIpm::form_h_inverse_rz() {
+  const PhaseTimer timer(timings_.kkt_solve_s);
+  h_inverse_rz_.resize(res_.rz.size());
+  scaling_.apply(ScalingOperator::H_inverse, res_.rz, h_inverse_rz_);
 }
 
 // W'(lz \ ds_rhs): the complementarity target as it enters the Newton equations; with the
@@ -263,6 +268,7 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
     const PhaseTimer timer(timings_.factor_s);
     if (!factor()) return false;
   }
+  if (kkt_->inverse_z_rows()) form_h_inverse_rz();
   solve_constant_column();
 
   // 3. Predictor (affine scaling) direction: targets ls o lz -> 0, tau kappa -> 0.

@@ -68,6 +68,7 @@ class HomogeneousIpm {
   bool update_scaling();
   bool factor();
   void solve_constant_column();
+  void form_h_inverse_rz();
   Vector complementarity_term(const Vector& ds_rhs) const;
   void solve_direction(double eta, const Vector& w_lambda_div, double dkappa_rhs,
                        DirectionParts parts, Direction& d);
@@ -108,7 +109,7 @@ class HomogeneousIpm {
   Residuals res_;
   KktVector constant_;          // K0^{-1} (-c, b, h) for the current factorisation; x may be empty
   double constant_c_dx_ = 0.0;  // c' constant_.x
-  Vector h_inverse_rz_;         // H^{-1} res_.rz, with the z-rows multiplied by H^{-1} only
+  Vector h_inverse_rz_;         // H^{-1} res_.rz (form_h_inverse_rz; hkm_dual only)
   std::vector<IterationRecord> history_;
   int last_refinement_steps_ = 0;
   // The iterate with the smallest max(primal residual, dual residual, relative gap), returned

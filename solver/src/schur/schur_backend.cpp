@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "backends/kkt_assembly.hpp"
 
@@ -113,11 +114,47 @@ bool SchurBackend::solve_inverse_z_rows(const Vector& rx, const Vector& ry, cons
   Vector r1 = rx;
   r1.noalias() += p.G.transpose() * qz;
   solve_reduced_x_y(r1, ry, dx, dy);
+  refine_reduced_x_y(r1, ry, dx, dy);
   const Vector g_dx = p.G * dx;
   dz.resize(p.num_cone_rows());
   apply_inverse_scaling(p.cones, inverse_, g_dx, dz);
   dz -= qz;
   return true;
+}
+
+// Against the unregularised [M A'; A 0] with the assembled M: O(n^2 + p n) a step, where a
+// refinement of the whole KKT system would apply H^{-1} again (a GEMM of the block order).
+void SchurBackend::refine_reduced_x_y(const Vector& r1, const Vector& ry, Vector& dx,
+                                      Vector& dy) const {
+  auto residual = [&](const Vector& x, const Vector& y, Vector& e1, Vector& e2) {
+    e1 = r1;
+    e1.noalias() -= m_.selfadjointView<Eigen::Lower>() * x;
+    if (dense_a_.rows() > 0) {
+      e1.noalias() -= dense_a_.transpose() * y;
+      e2 = ry - dense_a_ * x;
+    } else {
+      e2.resize(0);
+    }
+    return std::max(e1.lpNorm<Eigen::Infinity>(),
+                    e2.size() > 0 ? e2.lpNorm<Eigen::Infinity>() : 0.0);
+  };
+  const double scale = 1.0 + std::max(r1.lpNorm<Eigen::Infinity>(),
+                                      ry.size() > 0 ? ry.lpNorm<Eigen::Infinity>() : 0.0);
+  Vector e1, e2, cx, cy;
+  double norm = residual(dx, dy, e1, e2);
+  for (int step = 0; step < kReducedRefinementSteps && norm > kReducedRefinementTolerance * scale;
+       ++step) {
+    solve_reduced_x_y(e1, e2, cx, cy);
+    Vector x = dx + cx, y = dy + cy;
+    Vector f1, f2;
+    const double new_norm = residual(x, y, f1, f2);
+    if (!(new_norm < norm)) break;
+    dx = std::move(x);
+    dy = std::move(y);
+    e1 = std::move(f1);
+    e2 = std::move(f2);
+    norm = new_norm;
+  }
 }
 
 void SchurBackend::solve_reduced_x_y(const Vector& r1, const Vector& ry, Vector& dx,

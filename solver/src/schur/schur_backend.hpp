@@ -31,7 +31,9 @@ class SchurBackend final : public KktBackend {
   void solve(const Vector& rx, const Vector& ry, const Vector& rz, Vector& dx, Vector& dy,
              Vector& dz) override;
   // The same system with its z-rows given as qz = H^{-1} rz (the hkm_dual direction): no product
-  // with H^{-1} for the right-hand side, dz = H^{-1} G dx - qz.
+  // with H^{-1} for the right-hand side, dz = H^{-1} G dx - qz. (dx, dy) are refined against the
+  // reduced system itself, so that the engine's refinement of the whole system (one more
+  // product with H^{-1} a step) is seldom needed.
   bool solve_inverse_z_rows(const Vector& rx, const Vector& ry, const Vector& qz, Vector& dx,
                             Vector& dy, Vector& dz) override;
   Regularization used_regularization() const override { return used_; }
@@ -54,6 +56,12 @@ class SchurBackend final : public KktBackend {
   bool factor_with(const Regularization& reg);
   // dx, dy of the reduced system for its right-hand side (r1, ry).
   void solve_reduced_x_y(const Vector& r1, const Vector& ry, Vector& dx, Vector& dy) const;
+  // Iterative refinement of (dx, dy) against the unregularised reduced system, at most
+  // kReducedRefinementSteps steps, until its residual is below kReducedRefinementTolerance
+  // relative (a step that does not reduce it is undone).
+  void refine_reduced_x_y(const Vector& r1, const Vector& ry, Vector& dx, Vector& dy) const;
+  static constexpr int kReducedRefinementSteps = 3;
+  static constexpr double kReducedRefinementTolerance = 1e-14;
 
   FormulaCostModel model_;
   const ConicProblem* problem_ = nullptr;
