@@ -147,11 +147,10 @@ BackendKind select_backend(const ConicProblem& problem, const StructureDescripti
 
 // The direction a solve takes for `requested` on a backend of kind `kind` (never automatic):
 // requested itself unless it is automatic; then hkm_dual on the schur backend when the largest
-// PSD block has order >= kHkmDualMinOrder, nesterov_todd otherwise. Measured on SDPLIB (bench/):
-// from about that order the NT iteration's eigenproblem and its two dozen GEMMs of the block
-// order dominate, and hkm_dual (Cholesky factors and products only) took arch0, mcp250-2,
-// mcp500-1, maxG11, theta4 and gpp250-1 1.1-2.3x faster, arch0 to optimal instead of
-// almost_optimal; below it NT was as fast and more robust (gpp100, qap8, truss7).
+// PSD block has order >= kHkmDualMinOrder, nesterov_todd otherwise. From about that order the NT
+// iteration's eigenproblem and its two dozen GEMMs of the block order dominate, which hkm_dual
+// (Cholesky factors and products only) avoids; below it the SDPLIB runs of bench/README.md were
+// mixed, and gpp100 (no primal interior, a nearly singular Schur matrix under hkm_dual) fails.
 inline constexpr Index kHkmDualMinOrder = 150;
 PsdDirection resolve_psd_direction(const ConicProblem& problem, BackendKind kind,
                                    PsdDirection requested);

@@ -1,7 +1,7 @@
 #pragma once
 // Which search direction the interior-point iterations take in the PSD blocks of K.
 //
-// Both are members of the Monteiro-Zhang family. For a PSD block with slack S (rows of s) and
+// All three are members of the Monteiro-Zhang family. For a PSD block with slack S (rows of s) and
 // dual Z (rows of z), the linearised complementarity is eliminated as ds = t - H dz with
 //   nesterov_todd  H(U) = V U V, V the NT scaling point (V Z V = S): self-dual, needs a matrix
 //                  square root of a product of S and Z (an eigenproblem or an SVD per iteration);
