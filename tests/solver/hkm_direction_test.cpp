@@ -163,8 +163,28 @@ TEST_CASE("HKM: the diagonal-sum Gram matrix equals trace(B_p S B_q Z^-1)", "[so
   }
 }
 
-TEST_CASE("HKM and NT reach the planted optimum of generated problems", "[solver][hkm]") {
-  std::mt19937 rng(20261223);
+// hkm on the sparse LDL backend, hkm_dual on the Schur backend (the backends that take them).
+TEST_CASE("HKM directions and NT reach the planted optimum of generated problems",
+          "[solver][hkm]") {
+  struct Route {
+    PsdDirection direction;
+    BackendKind backend;
+    ConeMix large;  // the third mix: one large PSD block
+    unsigned seed;
+  };
+  const Route routes[] = {
+      {PsdDirection::hkm,
+       BackendKind::sparse_ldl,
+       {"one large psd", {ConeSpec{ConeKind::psd, 12}}, 20, 5},
+       20261223},
+      {PsdDirection::hkm_dual,
+       BackendKind::schur,
+       {"one large psd", {ConeSpec{ConeKind::psd, 40}}, 30, 0},
+       20261226},
+  };
+  const Route& route = routes[GENERATE(0, 1)];
+  CAPTURE(to_string(route.direction));
+  std::mt19937 rng(route.seed);
   const std::vector<ConeMix> mixes = {
       {"psd", {ConeSpec{ConeKind::psd, 4}, ConeSpec{ConeKind::psd, 6}}, 10, 3},
       {"psd+soc+orthant",
@@ -172,18 +192,18 @@ TEST_CASE("HKM and NT reach the planted optimum of generated problems", "[solver
         ConeSpec{ConeKind::nonnegative, 3}},
        12,
        2},
-      {"one large psd", {ConeSpec{ConeKind::psd, 12}}, 20, 5},
+      route.large,
   };
   for (const ConeMix& mix : mixes)
     for (int trial = 0; trial < 3; ++trial) {
       const GeneratedProblem g = generate_problem(mix.cones, mix.n, mix.p, rng);
       CAPTURE(mix.name, trial);
-      const SolveResult nt =
-          solve_with(g.problem, PsdDirection::nesterov_todd, BackendKind::sparse_ldl);
-      const SolveResult hkm = solve_with(g.problem, PsdDirection::hkm, BackendKind::sparse_ldl);
+      const SolveResult nt = solve_with(g.problem, PsdDirection::nesterov_todd, route.backend);
+      const SolveResult hkm = solve_with(g.problem, route.direction, route.backend);
       INFO(hkm.full_report());
       REQUIRE(hkm.status == SolverStatus::optimal);
       REQUIRE(nt.status == SolverStatus::optimal);
+      CHECK(hkm.psd_direction == route.direction);
       const double scale = 1.0 + std::abs(g.optimal_value);
       CHECK(std::abs(hkm.objective_primal - g.optimal_value) <= 1e-6 * scale);
       CHECK(std::abs(hkm.objective_primal - nt.objective_primal) <= 1e-6 * scale);

@@ -1,8 +1,8 @@
 // The hkm_dual direction of the PSD blocks (psd_direction.hpp; its scaling is checked with HKM's
 // in hkm_direction_test.cpp): the Schur backend's solves in the form with H^{-1}-multiplied
-// z-rows against the dense K0 built from that H^{-1}, whole solves (generated problems with a
-// planted optimum, SDPLIB with its published optima) against the NT direction, and the
-// automatic choice of the direction.
+// z-rows against the dense K0 built from that H^{-1}, SDPLIB problems against their published
+// optima and the NT direction (the generated problems are with HKM's), and the automatic choice
+// of the direction.
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -22,17 +22,6 @@
 
 using namespace qshape::solver;
 using namespace qshape::solver::testing;
-
-namespace {
-
-SolveResult solve_with(const ConicProblem& problem, PsdDirection direction, BackendKind backend) {
-  Options options;
-  options.psd_direction = direction;
-  options.backend = backend;
-  return solve(problem, options);
-}
-
-}  // namespace
 
 // K0 = [0 A' G'; A 0 0; G 0 -H] with H = (H^{-1})^{-1} from the dense blocks: the solution of
 // solve_inverse_z_rows(rx, ry, qz) must solve K0 d = (rx, ry, H qz).
@@ -81,38 +70,6 @@ TEST_CASE("Schur backend: the z-rows multiplied by H^-1 against a dense K0 solve
   std::unique_ptr<KktBackend> ldl = make_sparse_ldl_backend(Options{});
   ldl->analyze(P);
   CHECK_FALSE(ldl->solve_inverse_z_rows(rx, ry, qz, dx, dy, dz));
-}
-
-TEST_CASE("hkm_dual and NT reach the planted optimum of generated problems", "[solver][hkm]") {
-  std::mt19937 rng(20261226);
-  const std::vector<ConeMix> mixes = {
-      {"psd", {ConeSpec{ConeKind::psd, 4}, ConeSpec{ConeKind::psd, 6}}, 10, 3},
-      {"psd+soc+orthant",
-       {ConeSpec{ConeKind::psd, 5}, ConeSpec{ConeKind::second_order, 4},
-        ConeSpec{ConeKind::nonnegative, 3}},
-       12,
-       2},
-      {"one large psd", {ConeSpec{ConeKind::psd, 40}}, 30, 0},
-  };
-  for (const ConeMix& mix : mixes)
-    for (int trial = 0; trial < 3; ++trial) {
-      const GeneratedProblem g = generate_problem(mix.cones, mix.n, mix.p, rng);
-      CAPTURE(mix.name, trial);
-      const SolveResult nt = solve_with(g.problem, PsdDirection::nesterov_todd, BackendKind::schur);
-      const SolveResult dual = solve_with(g.problem, PsdDirection::hkm_dual, BackendKind::schur);
-      INFO(dual.full_report());
-      REQUIRE(dual.status == SolverStatus::optimal);
-      REQUIRE(nt.status == SolverStatus::optimal);
-      CHECK(dual.backend == "schur");
-      const double scale = 1.0 + std::abs(g.optimal_value);
-      CHECK(std::abs(dual.objective_primal - g.optimal_value) <= 1e-6 * scale);
-      CHECK(std::abs(dual.objective_primal - nt.objective_primal) <= 1e-6 * scale);
-      const Verification v = verify_solution(g.problem, dual);
-      CHECK(v.primal_residual <= 1e-6 * scale);
-      CHECK(v.dual_residual <= 1e-6 * scale);
-      CHECK(v.s_margin >= -1e-9);
-      CHECK(v.z_margin >= -1e-9);
-    }
 }
 
 TEST_CASE("hkm_dual needs a backend that solves with H^-1 alone", "[solver][hkm]") {
