@@ -18,5 +18,10 @@ target_include_directories(qshape_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR
 
 add_executable(qshape src/main.cpp)
 target_link_libraries(qshape PRIVATE qshape_experiments)
+# BLAS first among the executable's libraries (a link option precedes CMake's ordered library list):
+# OpenBLAS binds some ten thousand of its own symbols at start-up, and each lookup walks the global
+# scope in load order.
+target_link_options(qshape PRIVATE LINKER:--push-state,--no-as-needed ${BLAS_LIBRARIES}
+                    LINKER:--pop-state)
 qshape_set_warnings(qshape)
 install(TARGETS qshape RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,7 +4,7 @@
 
 #include <Eigen/Dense>
 
-#include "fit/ceres_support.hpp"
+#include "fit/least_squares_module.hpp"
 #include "fit/section_product.hpp"
 
 namespace qshape::filters::fit::detail {
@@ -15,21 +15,18 @@ namespace {
 // as [Re r_0, Im r_0, Re r_1, ...]. Parameter blocks: the numerator coefficients b_0..b_nb, and
 // (when D_free has a degree) the section parameters of D_free. Analytic Jacobian:
 //   dr/db_i = c q^(m+i) / (I D),   dr/dtheta = -c M (dD/dtheta) / D,  M = model value.
-class RationalResidual final : public ceres::CostFunction {
+// evaluate() has the contract of Ceres' CostFunction::Evaluate (least_squares_module.hpp).
+class RationalResidual {
  public:
   RationalResidual(const BandData& band, int numerator_degree, int delay, int integrators,
                    const SectionProduct& den)
       : band_(band), nb_(numerator_degree), den_(den) {
-    set_num_residuals(2 * band.size());
-    mutable_parameter_block_sizes()->push_back(nb_ + 1);
-    if (den_.parameters() > 0) mutable_parameter_block_sizes()->push_back(den_.parameters());
     q_delay_.reserve(static_cast<std::size_t>(band.size()));
     for (const auto& q : band.q)
       q_delay_.push_back(std::pow(q, delay) / std::pow(1.0 - q, integrators));
   }
 
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
+  bool evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
     const double* b = parameters[0];
     const double* theta = den_.parameters() > 0 ? parameters[1] : nullptr;
     std::vector<std::complex<double>> grad(static_cast<std::size_t>(den_.parameters()));
@@ -113,22 +110,23 @@ Refinement refine_from_poles(const BandData& band, const FitOptions& options, in
 
   Refinement out;
   out.initial_cost = weighted_cost(band, Polynomial(b, "numerator"), denominator(), delay);
-  ceres::Problem::Options problem_options;
-  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
-  auto* cost = new RationalResidual(band, nb, delay, options.integrators, den_param);  // owned
-  std::vector<double*> blocks{b.data()};
-  if (na_free > 0) blocks.push_back(theta.data());
-  problem.AddResidualBlock(cost, nullptr, blocks);
-  struct Reports {
-    FitStatus status = FitStatus::failed;
-    std::string ceres_brief_report;
-    std::string ceres_full_report;
-  } reports;
-  solve_and_report(problem, options, reports);
-  out.status = reports.status;
-  out.brief_report = std::move(reports.ceres_brief_report);
-  out.full_report = std::move(reports.ceres_full_report);
+  const RationalResidual residual(band, nb, delay, options.integrators, den_param);
+  LeastSquaresProblem problem;
+  problem.num_residuals = 2 * band.size();
+  problem.parameter_blocks = {b.data()};
+  problem.block_sizes = {nb + 1};
+  if (na_free > 0) {
+    problem.parameter_blocks.push_back(theta.data());
+    problem.block_sizes.push_back(den_param.parameters());
+  }
+  problem.evaluate = [&residual](double const* const* parameters, double* residuals,
+                                 double** jacobians) {
+    return residual.evaluate(parameters, residuals, jacobians);
+  };
+  LeastSquaresOutcome outcome = solve_least_squares(problem, ceres_settings(options));
+  out.status = outcome.status;
+  out.brief_report = std::move(outcome.brief_report);
+  out.full_report = std::move(outcome.full_report);
   out.numerator = Polynomial(b, "numerator");
   out.denominator = denominator();
   if (na_free > 0) out.free_poles = den_param.polynomial(theta.data()).roots();

@@ -1,7 +1,6 @@
 #pragma once
 // Internal pieces shared by the model fit and the NMP-zero replacement: the band selection, the
-// per-point weights, the error table, the linear least squares of the initial fits, and the Ceres
-// solver set-up and status mapping.
+// per-point weights, the error table and the linear least squares of the initial fits.
 #include <complex>
 #include <string>
 #include <vector>
@@ -10,10 +9,6 @@
 
 #include "qshape/filters/fit/fit_options.hpp"
 #include "qshape/filters/fit/frequency_data.hpp"
-
-namespace ceres {
-class Solver;
-}
 
 namespace qshape::filters::fit::detail {
 
@@ -52,13 +47,5 @@ double weighted_cost(const BandData& band, const Polynomial& num, const Polynomi
 // the scaling keeps the QR accurate when numerator and denominator columns differ by orders of
 // magnitude (e.g. a double-integrator plant). Used by the SK and vector-fitting passes.
 Eigen::VectorXd column_scaled_least_squares(const Eigen::MatrixXd& a, const Eigen::VectorXd& rhs);
-
-struct CeresSettings {
-  int max_iterations = 300;
-  double function_tolerance = 1e-15;
-  double gradient_tolerance = 1e-15;
-  double parameter_tolerance = 1e-14;
-  bool full_report = false;
-};
 
 }  // namespace qshape::filters::fit::detail

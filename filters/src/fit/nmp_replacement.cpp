@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "fit/ceres_support.hpp"
 #include "fit/fit_common.hpp"
+#include "fit/least_squares_module.hpp"
 #include "fit/section_product.hpp"
 #include "support/argument_checks.hpp"
 
@@ -20,16 +20,13 @@ using detail::SectionProduct;
 
 // r_k = c_k (q^m g F(q) Z(q) R(q) / D(q) - h_k) with F the fixed (moved, not optimised) zeros,
 // Z the free zeros and R the moved zeros when they are optimised. Parameter blocks: [g],
-// [theta_Z] (if any), [theta_R] (if any).
-class ZeroResidual final : public ceres::CostFunction {
+// [theta_Z] (if any), [theta_R] (if any). evaluate() has the contract of Ceres'
+// CostFunction::Evaluate (least_squares_module.hpp).
+class ZeroResidual {
  public:
   ZeroResidual(const BandData& band, int delay, const Polynomial& fixed, const Polynomial& den,
                const SectionProduct& free_zeros, const SectionProduct& moved_zeros)
       : band_(band), free_(free_zeros), moved_(moved_zeros) {
-    set_num_residuals(2 * band.size());
-    mutable_parameter_block_sizes()->push_back(1);
-    if (free_.parameters() > 0) mutable_parameter_block_sizes()->push_back(free_.parameters());
-    if (moved_.parameters() > 0) mutable_parameter_block_sizes()->push_back(moved_.parameters());
     base_.reserve(static_cast<std::size_t>(band.size()));
     for (int k = 0; k < band.size(); ++k) {
       const auto q = band.q[k];
@@ -37,8 +34,7 @@ class ZeroResidual final : public ceres::CostFunction {
     }
   }
 
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
+  bool evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
     const double g = parameters[0][0];
     int block = 1;
     const double* theta_free = free_.parameters() > 0 ? parameters[block++] : nullptr;
@@ -194,13 +190,28 @@ NmpReplacementResult replace_nonminimum_phase_zeros(const Polynomial& numerator_
                                         : std::vector<double>{};
   const Polynomial fixed =
       options.optimize_replaced_zeros ? Polynomial::constant(1.0) : moved_factor;
-  ceres::Problem problem;
-  auto* cost = new ZeroResidual(band, m, fixed, denominator, free_param, moved_param);
-  std::vector<double*> blocks{&gain};
-  if (!theta_free.empty()) blocks.push_back(theta_free.data());
-  if (!theta_moved.empty()) blocks.push_back(theta_moved.data());
-  problem.AddResidualBlock(cost, nullptr, blocks);
-  detail::solve_and_report(problem, options, result);
+  const ZeroResidual residual(band, m, fixed, denominator, free_param, moved_param);
+  detail::LeastSquaresProblem problem;
+  problem.num_residuals = 2 * band.size();
+  problem.parameter_blocks = {&gain};
+  problem.block_sizes = {1};
+  if (!theta_free.empty()) {
+    problem.parameter_blocks.push_back(theta_free.data());
+    problem.block_sizes.push_back(free_param.parameters());
+  }
+  if (!theta_moved.empty()) {
+    problem.parameter_blocks.push_back(theta_moved.data());
+    problem.block_sizes.push_back(moved_param.parameters());
+  }
+  problem.evaluate = [&residual](double const* const* parameters, double* residuals,
+                                 double** jacobians) {
+    return residual.evaluate(parameters, residuals, jacobians);
+  };
+  detail::LeastSquaresOutcome outcome =
+      detail::solve_least_squares(problem, detail::ceres_settings(options));
+  result.status = outcome.status;
+  result.ceres_brief_report = std::move(outcome.brief_report);
+  result.ceres_full_report = std::move(outcome.full_report);
 
   Polynomial new_num = gain * fixed;
   if (!theta_free.empty()) new_num *= free_param.polynomial(theta_free.data());
