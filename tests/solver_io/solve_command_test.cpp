@@ -104,7 +104,12 @@ TEST_CASE("qshape solve without --json prints a log and a summary", "[cli]") {
   INFO("stdout: " << r.out << "\nstderr: " << r.err);
   REQUIRE(r.code == ExitCode::success);
   CHECK(r.out.find("qshape solve") != std::string::npos);
-  CHECK(r.out.find("optimal") != std::string::npos);
+  // The summary (the engine's log ends with it) once, with the optimum 3 of the inspection above.
+  const std::string summary = "optimal: primal 3";
+  const std::size_t first = r.out.find(summary);
+  REQUIRE(first != std::string::npos);
+  CHECK(r.out.find(summary, first + 1) == std::string::npos);
+  CHECK(r.out.find("DIMACS errors") != std::string::npos);
 }
 
 TEST_CASE("qshape solve: infeasible is a status (exit 0), maximising files keep their sign",

@@ -91,8 +91,8 @@ nlohmann::json to_json(const io::ProblemFile& file, const solver::SolveResult& r
   };
 }
 
+// The engine's log (verbosity 1, on stdout) already ends with result.full_report().
 void print_summary(const io::ProblemFile& file, const solver::SolveResult& result) {
-  std::cout << result.full_report() << "\n";
   if (file.sense == io::ObjectiveSense::maximize)
     std::cout << "The file maximises; objectives in its convention: primal "
               << io::objective_in_file_convention(file, result.objective_primal) << ", dual "
