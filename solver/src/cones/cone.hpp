@@ -65,6 +65,14 @@ class Cone {
     static_cast<void>(block), static_cast<void>(side);
     return max_step_lower_bound(v, dv);
   }
+  // The z-rows term of the combined direction when the KKT solves take their z-rows multiplied
+  // by H^{-1} (KktBackend::inverse_z_rows): W^{-1}(lambda_s \ r) with Mehrotra's target
+  //   r = -lambda_s o lambda_z - (W^{-T} ds_a) o (W dz_a) + sigma_mu e,
+  // from the unscaled affine direction (ds_a, dz_a) and the scaling `block` of this iterate.
+  // Default: through the scaled vectors (cone.cpp).
+  virtual void inverse_combined_term(ConstVectorRef ds_a, ConstVectorRef dz_a, double sigma_mu,
+                                     ConstVectorRef lambda_s, ConstVectorRef lambda_z,
+                                     const ConeScaling::Block& block, VectorRef out) const;
 };
 
 std::unique_ptr<Cone> make_nonnegative_cone(Index dim);

@@ -102,4 +102,15 @@ double ConeSet::max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv,
   return alpha;
 }
 
+void ConeSet::inverse_combined_term(ConstVectorRef ds_a, ConstVectorRef dz_a, double sigma_mu,
+                                    ConstVectorRef lambda_s, ConstVectorRef lambda_z,
+                                    const ConeScaling& scaling, VectorRef out) const {
+  for (std::size_t k = 0; k < cones_.size(); ++k) {
+    const Index o = offsets_[k], size = specs_[k].size();
+    cones_[k]->inverse_combined_term(ds_a.segment(o, size), dz_a.segment(o, size), sigma_mu,
+                                     lambda_s.segment(o, size), lambda_z.segment(o, size),
+                                     scaling.block(k), out.segment(o, size));
+  }
+}
+
 }  // namespace qshape::solver::detail

@@ -44,6 +44,10 @@ class ConeSet {
   // max_step_lower_bound_at): equal results, with the PSD cones' Cholesky factors reused.
   double max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv, const ConeScaling& scaling,
                               ScalingSide side) const;
+  // Cone::inverse_combined_term of every cone.
+  void inverse_combined_term(ConstVectorRef ds_a, ConstVectorRef dz_a, double sigma_mu,
+                             ConstVectorRef lambda_s, ConstVectorRef lambda_z,
+                             const ConeScaling& scaling, VectorRef out) const;
 
  private:
   using StepOfCone = double (Cone::*)(ConstVectorRef, ConstVectorRef) const;

@@ -310,6 +310,26 @@ class PsdCone final : public Cone {
     return step_lower_bound(v, dv, kept_factor(block, side, v));
   }
 
+  // hkm_dual (lambda_s = e, W = Ls' with S = Ls Ls'): W^{-1}(U) = Ls^{-T} U Ls^{-1} takes
+  // lambda_z = Ls' Z Ls to Z, e to S^{-1}, and (W^{-T} ds) o (W dz) = sym(Ls^{-1} dS dZ Ls) to
+  // sym(S^{-1} dS dZ), so
+  //   out = svec(-Z - (S^{-1} dS dZ + dZ dS S^{-1}) / 2 + sigma_mu S^{-1}),
+  // CSDP's corrector: two products (one when dS is sparse) instead of the default's eight
+  // triangular ones and a GEMM.
+  void inverse_combined_term(ConstVectorRef ds_a, ConstVectorRef dz_a, double sigma_mu,
+                             ConstVectorRef lambda_s, ConstVectorRef lambda_z,
+                             const ConeScaling::Block& block, VectorRef out) const override {
+    const auto* w = std::get_if<PsdScaling>(&block);
+    if (direction_ != PsdDirection::hkm_dual || w == nullptr ||
+        w->direction != PsdDirection::hkm_dual) {
+      Cone::inverse_combined_term(ds_a, dz_a, sigma_mu, lambda_s, lambda_z, block, out);
+      return;
+    }
+    Matrix term = symmetric_two_sided_product(w->V_inv, smat(ds_a, n_), smat(dz_a, n_));
+    term = sigma_mu * w->V_inv - w->Z - term;
+    out = svec(term);
+  }
+
  private:
   // The Cholesky factor of smat(v) kept in a PSD scaling block, or nullptr when there is none of
   // this order or its first column does not reproduce v's (a stale factor, checked in O(n)).

@@ -122,16 +122,12 @@ void HomogeneousIpm::form_h_inverse_rz() {
   scaling_.apply(ScalingOperator::H_inverse, res_.rz, h_inverse_rz_);
 }
 
-// W'(lz \ ds_rhs): the complementarity target as it enters the Newton equations; with the
-// z-rows multiplied by H^{-1}, W^{-1}(ls \ ds_rhs) (equal to H^{-1} W'(lz \ ds_rhs)).
+// W'(lz \ ds_rhs): the complementarity target as it enters the Newton equations. (With the
+// z-rows multiplied by H^{-1} it is W^{-1}(ls \ ds_rhs), which Cone::inverse_combined_term
+// forms from the unscaled affine direction.)
 Vector HomogeneousIpm::complementarity_term(const Vector& ds_rhs) const {
   const Index m = scaled_.num_cone_rows();
   Vector lambda_div(m), w_lambda_div(m);
-  if (kkt_->inverse_z_rows()) {
-    cones_.jordan_division(lambda_, ds_rhs, lambda_div);
-    scaling_.apply(ScalingOperator::W_inverse, lambda_div, w_lambda_div);
-    return w_lambda_div;
-  }
   cones_.jordan_division(lambda_z_, ds_rhs, lambda_div);
   scaling_.apply(ScalingOperator::W_transpose, lambda_div, w_lambda_div);
   return w_lambda_div;
@@ -201,18 +197,12 @@ void HomogeneousIpm::solve_direction(double eta, const Vector& w_lambda_div, dou
 // Its complementarity row lz o (W^{-T} ds) + ls o (W dz) = -ls o lz gives
 // W^{-T} ds = lz \ (-ls o lz - ls o W dz), for NT -lambda - W dz (Jordan division by lambda is
 // unique), which saves one product with the scaling per iteration; the two differ by the KKT
-// solve's residual only, which these heuristics do not feel.
-// The hkm_dual direction (lz not e) would need a Lyapunov solve for that division: there
-// W^{-T} ds comes from ds itself, which its predictor forms (DirectionParts::all).
+// solve's residual only, which these heuristics do not feel. Not used with the z-rows
+// multiplied by H^{-1} (predictor_corrector).
 void HomogeneousIpm::scale_direction(Direction& d) const {
   const Index m = scaled_.num_cone_rows();
   d.dz_scaled.resize(m);
   scaling_.apply(ScalingOperator::W, d.dz, d.dz_scaled);
-  if (kkt_->inverse_z_rows()) {
-    d.ds_scaled.resize(m);
-    scaling_.apply(ScalingOperator::W_inverse_transpose, d.ds, d.ds_scaled);
-    return;
-  }
   if (cones_.nesterov_todd_only()) {
     d.ds_scaled = -lambda_ - d.dz_scaled;
     return;
@@ -276,29 +266,40 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
   // product with W' is needed; with the z-rows multiplied by H^{-1}, W^{-1}(ls \ (-ls o lz)) =
   // -W^{-1} lz = -z.
   const Index m = scaled_.num_cone_rows();
-  Vector lambda_sq(m);
-  cones_.jordan_product(lambda_, lambda_z_, lambda_sq);
+  // With the z-rows multiplied by H^{-1} nothing below needs the scaled direction: the step
+  // length comes from the unscaled one (from the scaling's Cholesky factors) and the combined
+  // term from Cone::inverse_combined_term.
+  const bool inverse_rows = kkt_->inverse_z_rows();
   Direction affine;
-  if (kkt_->inverse_z_rows())
+  if (inverse_rows) {
     solve_direction(1.0, -it_.z, -it_.tau * it_.kappa, DirectionParts::all, affine);
-  else
+  } else {
     solve_direction(1.0, -it_.s, -it_.tau * it_.kappa, DirectionParts::without_x, affine);
-  scale_direction(affine);
+    scale_direction(affine);
+  }
   double alpha_affine = 1.0;
   {
     const PhaseTimer timer(timings_.step_length_s);
-    alpha_affine = std::min(1.0, max_step_scaled(affine));
+    alpha_affine = std::min(1.0, inverse_rows ? max_step(affine) : max_step_scaled(affine));
   }
 
   // 4. Centring sigma = (1 - alpha_aff)^3 (Mehrotra's heuristic).
   sigma = std::pow(1.0 - alpha_affine, 3);
 
   // 5. Combined direction: centring plus the second-order term (W^{-T}ds_a) o (W dz_a).
-  Vector correction(m), e(m);
+  const double dkappa_rhs = -it_.tau * it_.kappa - affine.dtau * affine.dkappa + sigma * mu;
+  if (inverse_rows) {
+    Vector term(m);
+    cones_.inverse_combined_term(affine.ds, affine.dz, sigma * mu, lambda_, lambda_z_, scaling_,
+                                 term);
+    solve_direction(1.0 - sigma, term, dkappa_rhs, DirectionParts::all, combined);
+    return true;
+  }
+  Vector lambda_sq(m), correction(m), e(m);
+  cones_.jordan_product(lambda_, lambda_z_, lambda_sq);
   cones_.jordan_product(affine.ds_scaled, affine.dz_scaled, correction);
   cones_.unit_element(e);
   const Vector ds_rhs = -lambda_sq - correction + sigma * mu * e;
-  const double dkappa_rhs = -it_.tau * it_.kappa - affine.dtau * affine.dkappa + sigma * mu;
   solve_direction(1.0 - sigma, complementarity_term(ds_rhs), dkappa_rhs, DirectionParts::all,
                   combined);
   return true;
