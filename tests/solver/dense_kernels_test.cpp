@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 
+#include "dense/cholesky_inverse.hpp"
 #include "dense/positive_definite.hpp"
 #include "dense/symmetric_eigen.hpp"
 #include "qshape/solver/dense_kernels.hpp"
@@ -125,4 +126,21 @@ TEST_CASE("is_positive_definite agrees with the sign of lambda_min", "[dense]") 
   identity(1, 3) = std::numeric_limits<double>::quiet_NaN();  // upper triangle: not read
   CHECK(qd::is_positive_definite(identity));
   CHECK_FALSE(qd::is_positive_definite(Eigen::MatrixXd::Identity(3, 4)));
+}
+
+TEST_CASE("cholesky_inverse: L^-1 and A^-1 against Eigen's LU inverses", "[dense]") {
+  for (const Eigen::Index n : {1, 7, 90}) {
+    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, n);
+    const Eigen::MatrixXd a = b * b.transpose() + Eigen::MatrixXd::Identity(n, n);
+    const Eigen::MatrixXd l = a.llt().matrixL();
+    Eigen::MatrixXd l_inv, a_inv;
+    REQUIRE(qd::cholesky_inverse(l, l_inv, a_inv));
+    const Eigen::MatrixXd l_ref = l.inverse(), a_ref = a.inverse();
+    CHECK((l_inv - l_ref).norm() <= 1e-12 * l_ref.norm());
+    CHECK((a_inv - a_ref).norm() <= 1e-11 * a_ref.norm());
+    CHECK(l_inv.triangularView<Eigen::StrictlyUpper>().toDenseMatrix().isZero(0.0));
+  }
+  Eigen::MatrixXd singular = Eigen::MatrixXd::Identity(3, 3), l_inv, a_inv;
+  singular(1, 1) = 0.0;
+  CHECK_FALSE(qd::cholesky_inverse(singular, l_inv, a_inv));
 }

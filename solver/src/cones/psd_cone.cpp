@@ -13,6 +13,7 @@
 
 #include "cones/cone.hpp"
 #include "cones/symmetric_congruence.hpp"
+#include "dense/cholesky_inverse.hpp"
 #include "dense/lanczos.hpp"
 #include "dense/positive_definite.hpp"
 #include "dense/symmetric_eigen.hpp"
@@ -226,13 +227,8 @@ class PsdCone final : public Cone {
     PsdScaling w;
     w.direction = PsdDirection::hkm_dual;
     w.Ls = chol_s.matrixL();
-    Matrix ls_inv = Matrix::Identity(n_, n_);
-    w.Ls.triangularView<Eigen::Lower>().solveInPlace(ls_inv);
-    if (!ls_inv.allFinite()) return false;
+    if (!cholesky_inverse(w.Ls, w.R_inv, w.V_inv)) return false;  // Ls^{-1}, S^{-1}
     w.R = w.Ls;
-    w.R_inv = ls_inv;
-    w.V_inv.noalias() = ls_inv.transpose().triangularView<Eigen::Upper>() * ls_inv;  // S^{-1}
-    w.V_inv = w.V_inv.selfadjointView<Eigen::Lower>();
     Matrix z_ls = Z * w.Ls.triangularView<Eigen::Lower>();
     Matrix scaled = w.Ls.transpose().triangularView<Eigen::Upper>() * z_ls;
     lambda_z = svec(Matrix(0.5 * (scaled + scaled.transpose())));
