@@ -38,10 +38,11 @@ class Cone {
   virtual bool in_interior(ConstVectorRef v) const { return margin(v) > 0.0; }
 
   // Scaling of the interior pair (s, z): fills `block` and the scaled points lambda_s = W^{-T} s
-  // and lambda_z = W z (equal for NT, the direction of every cone but the PSD cone's HKM).
-  // Returns false (and leaves block unspecified) when s or z is not strictly inside the cone
-  // numerically. The PSD cone's NT scaling leaves R^{-1} empty for InverseFactor::omitted; the
-  // others form everything regardless.
+  // and lambda_z = W z (equal for NT, the direction of every cone but the PSD cone's HKM); an
+  // empty lambda_z asks for lambda_s alone (hkm_dual's Ls' Z Ls costs two triangular products,
+  // which the engine's solves with H^{-1}-multiplied z-rows never read). Returns false (and leaves
+  // block unspecified) when s or z is not strictly inside the cone numerically. The PSD cone's NT
+  // scaling leaves R^{-1} empty for InverseFactor::omitted; the others form everything regardless.
   virtual bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
                               VectorRef lambda_s, VectorRef lambda_z,
                               InverseFactor inverse) const = 0;

@@ -50,8 +50,14 @@ bool ConeSet::update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& sc
 
 bool ConeSet::update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling,
                              VectorRef lambda, InverseFactor inverse) const {
-  Vector lambda_z(lambda.size());
-  return update_scaling(s, z, scaling, lambda, lambda_z, inverse);
+  Vector none;  // lambda_s alone (Cone::update_scaling)
+  for (std::size_t k = 0; k < cones_.size(); ++k) {
+    const Index o = offsets_[k], size = specs_[k].size();
+    if (!cones_[k]->update_scaling(s.segment(o, size), z.segment(o, size), scaling.block(k),
+                                   lambda.segment(o, size), none, inverse))
+      return false;
+  }
+  return true;
 }
 
 void ConeSet::jordan_product(ConstVectorRef u, ConstVectorRef v, VectorRef out) const {

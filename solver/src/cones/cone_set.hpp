@@ -32,7 +32,8 @@ class ConeSet {
   // PSD blocks form R^{-1} (cone_scaling.hpp).
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling, VectorRef lambda_s,
                       VectorRef lambda_z, InverseFactor inverse = InverseFactor::formed) const;
-  // The same for callers that need the scaling alone, or NT's single lambda = W z = W^{-T} s.
+  // The same for callers that need the scaling and lambda_s = W^{-T} s alone (for NT the single
+  // lambda = W z = W^{-T} s); lambda_z is not formed.
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling, VectorRef lambda,
                       InverseFactor inverse = InverseFactor::formed) const;
   void jordan_product(ConstVectorRef u, ConstVectorRef v, VectorRef out) const;

@@ -24,8 +24,8 @@ class NonnegativeCone final : public Cone {
     if (!(s.minCoeff() > 0.0) || !(z.minCoeff() > 0.0)) return false;
     NonnegativeScaling w;
     w.w = (s.array() / z.array()).sqrt().matrix();
-    lambda_z = (s.array() * z.array()).sqrt().matrix();
-    lambda_s = lambda_z;
+    lambda_s = (s.array() * z.array()).sqrt().matrix();
+    if (lambda_z.size() > 0) lambda_z = lambda_s;
     block = std::move(w);
     return true;
   }

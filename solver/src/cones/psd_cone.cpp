@@ -177,8 +177,8 @@ class PsdCone final : public Cone {
     w.V = gram_of_columns(w.R);  // R R'; V_inv stays empty (inverse_gram_of_scaling)
     w.Ls = std::move(ls);
     w.Lz = std::move(lz);
-    lambda_z = svec(Matrix(l.asDiagonal()));
-    lambda_s = lambda_z;
+    lambda_s = svec(Matrix(l.asDiagonal()));
+    if (lambda_z.size() > 0) lambda_z = lambda_s;
     block = std::move(w);
     return true;
   }
@@ -207,7 +207,7 @@ class PsdCone final : public Cone {
     Matrix s_lz = S * w.Lz.triangularView<Eigen::Lower>();
     Matrix scaled = w.Lz.transpose().triangularView<Eigen::Upper>() * s_lz;
     lambda_s = svec(Matrix(0.5 * (scaled + scaled.transpose())));
-    lambda_z = svec(Matrix::Identity(n_, n_));
+    if (lambda_z.size() > 0) lambda_z = svec(Matrix::Identity(n_, n_));
     w.Ls = chol_s.matrixL();
     w.S = std::move(S);
     block = std::move(w);
@@ -217,7 +217,8 @@ class PsdCone final : public Cone {
   // hkm_dual: with S = Ls Ls', R = Ls makes W^{-T} s = svec(R^{-1} S R^{-T}) = e and
   // W z = svec(Ls' Z Ls); H^{-1}(U) = (Z U V_inv + V_inv U Z) / 2 with V_inv = R^{-T} R^{-1} =
   // S^{-1} (cone_scaling.hpp). Two Cholesky factorisations (both interior tests, kept for the
-  // step lengths), a triangular inverse and three triangular products: no eigenproblem.
+  // step lengths), Ls^{-1} and S^{-1}, and W z by two triangular products when asked for: no
+  // eigenproblem.
   bool update_hkm_dual_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
                                VectorRef lambda_s, VectorRef lambda_z) const {
     Matrix Z = smat(z, n_);
@@ -229,9 +230,11 @@ class PsdCone final : public Cone {
     w.Ls = chol_s.matrixL();
     if (!cholesky_inverse(w.Ls, w.R_inv, w.V_inv)) return false;  // Ls^{-1}, S^{-1}
     w.R = w.Ls;
-    Matrix z_ls = Z * w.Ls.triangularView<Eigen::Lower>();
-    Matrix scaled = w.Ls.transpose().triangularView<Eigen::Upper>() * z_ls;
-    lambda_z = svec(Matrix(0.5 * (scaled + scaled.transpose())));
+    if (lambda_z.size() > 0) {
+      const Matrix z_ls = Z * w.Ls.triangularView<Eigen::Lower>();
+      const Matrix scaled = w.Ls.transpose().triangularView<Eigen::Upper>() * z_ls;
+      lambda_z = svec(Matrix(0.5 * (scaled + scaled.transpose())));
+    }
     lambda_s = svec(Matrix::Identity(n_, n_));
     w.Lz = chol_z.matrixL();
     w.Z = std::move(Z);

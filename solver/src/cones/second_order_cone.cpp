@@ -47,8 +47,8 @@ class SecondOrderCone final : public Cone {
     w.w_bar = (s_bar + jz_bar) / (2.0 * gamma);
     // Restore w_bar'J w_bar = 1 exactly: w0 = sqrt(1 + ||w1||^2).
     w.w_bar(0) = std::sqrt(1.0 + w.w_bar.tail(dim_ - 1).squaredNorm());
-    apply_scaling(w, ScalingOperator::W, z, lambda_z);
-    lambda_s = lambda_z;
+    apply_scaling(w, ScalingOperator::W, z, lambda_s);
+    if (lambda_z.size() > 0) lambda_z = lambda_s;
     block = std::move(w);
     return true;
   }

@@ -86,7 +86,11 @@ Metrics HomogeneousIpm::evaluate_unscaled() const {
   return evaluate(problem_, unscale(equilibration_, it_), it_.tau);
 }
 
+// With the z-rows multiplied by H^{-1} (hkm_dual) nothing reads lambda_z = W z
+// (predictor_corrector), so the PSD blocks skip its two triangular products.
 bool HomogeneousIpm::update_scaling() {
+  if (kkt_->inverse_z_rows())
+    return cones_.update_scaling(it_.s, it_.z, scaling_, lambda_, kkt_->inverse_factor());
   return cones_.update_scaling(it_.s, it_.z, scaling_, lambda_, lambda_z_, kkt_->inverse_factor());
 }
 
@@ -290,7 +294,8 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
   const double dkappa_rhs = -it_.tau * it_.kappa - affine.dtau * affine.dkappa + sigma * mu;
   if (inverse_rows) {
     Vector term(m);
-    cones_.inverse_combined_term(affine.ds, affine.dz, sigma * mu, lambda_, lambda_z_, scaling_,
+    // lambda_z = lambda_s in the NT cones; the hkm_dual PSD term does not read it.
+    cones_.inverse_combined_term(affine.ds, affine.dz, sigma * mu, lambda_, lambda_, scaling_,
                                  term);
     solve_direction(1.0 - sigma, term, dkappa_rhs, DirectionParts::all, combined);
     return true;

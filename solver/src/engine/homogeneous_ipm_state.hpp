@@ -101,7 +101,7 @@ class HomogeneousIpm {
   ConeSet cones_;
   ConeScaling scaling_;
   Vector lambda_;        // W^{-T} s (= W z for NT)
-  Vector lambda_z_;      // W z (e in the PSD blocks of the HKM direction)
+  Vector lambda_z_;      // W z (e in HKM PSD blocks; not formed with H^{-1}-multiplied z-rows)
   KktBackend* backend_;  // the prepared backend, or fallback_ after a switch to dense
   std::unique_ptr<KktBackend> fallback_;
   std::optional<KktSolver> kkt_;
