@@ -39,10 +39,13 @@ void ConeSet::shift_to_interior(VectorRef v) const {
 
 bool ConeSet::update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling,
                              VectorRef lambda_s, VectorRef lambda_z, InverseFactor inverse) const {
+  Vector none;  // an empty lambda_z asks the cones for lambda_s alone (Cone::update_scaling)
   for (std::size_t k = 0; k < cones_.size(); ++k) {
     const Index o = offsets_[k], size = specs_[k].size();
+    VectorRef lambda_z_k =
+        lambda_z.size() > 0 ? VectorRef(lambda_z.segment(o, size)) : VectorRef(none);
     if (!cones_[k]->update_scaling(s.segment(o, size), z.segment(o, size), scaling.block(k),
-                                   lambda_s.segment(o, size), lambda_z.segment(o, size), inverse))
+                                   lambda_s.segment(o, size), lambda_z_k, inverse))
       return false;
   }
   return true;
@@ -50,14 +53,8 @@ bool ConeSet::update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& sc
 
 bool ConeSet::update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling,
                              VectorRef lambda, InverseFactor inverse) const {
-  Vector none;  // lambda_s alone (Cone::update_scaling)
-  for (std::size_t k = 0; k < cones_.size(); ++k) {
-    const Index o = offsets_[k], size = specs_[k].size();
-    if (!cones_[k]->update_scaling(s.segment(o, size), z.segment(o, size), scaling.block(k),
-                                   lambda.segment(o, size), none, inverse))
-      return false;
-  }
-  return true;
+  Vector none;
+  return update_scaling(s, z, scaling, lambda, none, inverse);
 }
 
 void ConeSet::jordan_product(ConstVectorRef u, ConstVectorRef v, VectorRef out) const {

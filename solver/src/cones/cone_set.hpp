@@ -28,8 +28,8 @@ class ConeSet {
   // Whether every cone takes the NT direction (then W z = W^{-T} s in all of them).
   bool nesterov_todd_only() const { return nesterov_todd_only_; }
   // Scaling of all cones and the scaled points lambda_s = W^{-T} s, lambda_z = W z (Cone::
-  // update_scaling); false when some (s, z) block is not interior. `inverse` says whether the
-  // PSD blocks form R^{-1} (cone_scaling.hpp).
+  // update_scaling; an empty lambda_z is not formed); false when some (s, z) block is not
+  // interior. `inverse` says whether the PSD blocks form R^{-1} (cone_scaling.hpp).
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling, VectorRef lambda_s,
                       VectorRef lambda_z, InverseFactor inverse = InverseFactor::formed) const;
   // The same for callers that need the scaling and lambda_s = W^{-T} s alone (for NT the single
