@@ -39,8 +39,9 @@ class Cone {
 
   // Scaling of the interior pair (s, z): fills `block` and the scaled points lambda_s = W^{-T} s
   // and lambda_z = W z (equal for NT, the direction of every cone but the PSD cone's HKM); an
-  // empty lambda_z asks for lambda_s alone (hkm_dual's Ls' Z Ls costs two triangular products,
-  // which the engine's solves with H^{-1}-multiplied z-rows never read). Returns false (and leaves
+  // empty lambda_z asks for lambda_s alone, and the PSD cone's HKM and hkm_dual scalings take
+  // both empty for the scaling alone (their scaled points cost two triangular products, which
+  // the engine's unscaled route of those directions never reads). Returns false (and leaves
   // block unspecified) when s or z is not strictly inside the cone numerically. The PSD cone's NT
   // scaling leaves R^{-1} empty for InverseFactor::omitted; the others form everything regardless.
   virtual bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling::Block& block,
@@ -74,6 +75,12 @@ class Cone {
   virtual void inverse_combined_term(ConstVectorRef ds_a, ConstVectorRef dz_a, double sigma_mu,
                                      ConstVectorRef lambda_s, ConstVectorRef lambda_z,
                                      const ConeScaling::Block& block, VectorRef out) const;
+  // The same target in the usual form of the z-rows (H applied): W'(lambda_z \ r), which the
+  // engine takes from the unscaled affine direction when some cone is not NT (the PSD cone's HKM
+  // override needs neither W nor the scaled points). Default: through the scaled vectors.
+  virtual void combined_term(ConstVectorRef ds_a, ConstVectorRef dz_a, double sigma_mu,
+                             ConstVectorRef lambda_s, ConstVectorRef lambda_z,
+                             const ConeScaling::Block& block, VectorRef out) const;
 };
 
 std::unique_ptr<Cone> make_nonnegative_cone(Index dim);

@@ -6,7 +6,7 @@
 namespace qshape::solver::detail {
 
 ConeSet::ConeSet(const std::vector<ConeSpec>& specs, PsdDirection psd_direction)
-    : specs_(specs), offsets_(cone_offsets(specs)) {
+    : specs_(specs), offsets_(cone_offsets(specs)), psd_direction_(psd_direction) {
   cones_.reserve(specs.size());
   for (const ConeSpec& spec : specs) {
     cones_.push_back(make_cone(spec, psd_direction));
@@ -39,13 +39,20 @@ void ConeSet::shift_to_interior(VectorRef v) const {
 
 bool ConeSet::update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling,
                              VectorRef lambda_s, VectorRef lambda_z, InverseFactor inverse) const {
-  Vector none;  // an empty lambda_z asks the cones for lambda_s alone (Cone::update_scaling)
+  // Empty vectors ask the cones for less (Cone::update_scaling): without lambda_z, lambda_s of the
+  // NT cones alone.
+  Vector none;
+  const bool lambda_s_of_nt_only = lambda_z.size() == 0;
   for (std::size_t k = 0; k < cones_.size(); ++k) {
     const Index o = offsets_[k], size = specs_[k].size();
+    const bool nt_cone =
+        specs_[k].kind != ConeKind::psd || psd_direction_ == PsdDirection::nesterov_todd;
+    VectorRef lambda_s_k =
+        lambda_s_of_nt_only && !nt_cone ? VectorRef(none) : VectorRef(lambda_s.segment(o, size));
     VectorRef lambda_z_k =
         lambda_z.size() > 0 ? VectorRef(lambda_z.segment(o, size)) : VectorRef(none);
     if (!cones_[k]->update_scaling(s.segment(o, size), z.segment(o, size), scaling.block(k),
-                                   lambda_s.segment(o, size), lambda_z_k, inverse))
+                                   lambda_s_k, lambda_z_k, inverse))
       return false;
   }
   return true;
@@ -105,15 +112,28 @@ double ConeSet::max_step_lower_bound(ConstVectorRef v, ConstVectorRef dv,
   return alpha;
 }
 
+void ConeSet::each_cone_term(TermOfCone term, ConstVectorRef ds_a, ConstVectorRef dz_a,
+                             double sigma_mu, ConstVectorRef lambda_s, ConstVectorRef lambda_z,
+                             const ConeScaling& scaling, VectorRef out) const {
+  for (std::size_t k = 0; k < cones_.size(); ++k) {
+    const Index o = offsets_[k], size = specs_[k].size();
+    (cones_[k].get()->*term)(ds_a.segment(o, size), dz_a.segment(o, size), sigma_mu,
+                             lambda_s.segment(o, size), lambda_z.segment(o, size), scaling.block(k),
+                             out.segment(o, size));
+  }
+}
+
 void ConeSet::inverse_combined_term(ConstVectorRef ds_a, ConstVectorRef dz_a, double sigma_mu,
                                     ConstVectorRef lambda_s, ConstVectorRef lambda_z,
                                     const ConeScaling& scaling, VectorRef out) const {
-  for (std::size_t k = 0; k < cones_.size(); ++k) {
-    const Index o = offsets_[k], size = specs_[k].size();
-    cones_[k]->inverse_combined_term(ds_a.segment(o, size), dz_a.segment(o, size), sigma_mu,
-                                     lambda_s.segment(o, size), lambda_z.segment(o, size),
-                                     scaling.block(k), out.segment(o, size));
-  }
+  each_cone_term(&Cone::inverse_combined_term, ds_a, dz_a, sigma_mu, lambda_s, lambda_z, scaling,
+                 out);
+}
+
+void ConeSet::combined_term(ConstVectorRef ds_a, ConstVectorRef dz_a, double sigma_mu,
+                            ConstVectorRef lambda_s, ConstVectorRef lambda_z,
+                            const ConeScaling& scaling, VectorRef out) const {
+  each_cone_term(&Cone::combined_term, ds_a, dz_a, sigma_mu, lambda_s, lambda_z, scaling, out);
 }
 
 }  // namespace qshape::solver::detail

@@ -28,12 +28,14 @@ class ConeSet {
   // Whether every cone takes the NT direction (then W z = W^{-T} s in all of them).
   bool nesterov_todd_only() const { return nesterov_todd_only_; }
   // Scaling of all cones and the scaled points lambda_s = W^{-T} s, lambda_z = W z (Cone::
-  // update_scaling; an empty lambda_z is not formed); false when some (s, z) block is not
-  // interior. `inverse` says whether the PSD blocks form R^{-1} (cone_scaling.hpp).
+  // update_scaling); false when some (s, z) block is not interior. An empty lambda_z is not
+  // formed, and then lambda_s only in the NT cones. `inverse` says whether the PSD blocks form
+  // R^{-1} (cone_scaling.hpp).
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling, VectorRef lambda_s,
                       VectorRef lambda_z, InverseFactor inverse = InverseFactor::formed) const;
-  // The same for callers that need the scaling and lambda_s = W^{-T} s alone (for NT the single
-  // lambda = W z = W^{-T} s); lambda_z is not formed.
+  // The same for callers that need the scaling and the NT cones' lambda = W z = W^{-T} s alone:
+  // the segments of the PSD blocks of the other directions are left as they are (the engine's
+  // unscaled route and the polish read none of them).
   bool update_scaling(ConstVectorRef s, ConstVectorRef z, ConeScaling& scaling, VectorRef lambda,
                       InverseFactor inverse = InverseFactor::formed) const;
   void jordan_product(ConstVectorRef u, ConstVectorRef v, VectorRef out) const;
@@ -49,16 +51,27 @@ class ConeSet {
   void inverse_combined_term(ConstVectorRef ds_a, ConstVectorRef dz_a, double sigma_mu,
                              ConstVectorRef lambda_s, ConstVectorRef lambda_z,
                              const ConeScaling& scaling, VectorRef out) const;
+  // Cone::combined_term of every cone.
+  void combined_term(ConstVectorRef ds_a, ConstVectorRef dz_a, double sigma_mu,
+                     ConstVectorRef lambda_s, ConstVectorRef lambda_z, const ConeScaling& scaling,
+                     VectorRef out) const;
 
  private:
   using StepOfCone = double (Cone::*)(ConstVectorRef, ConstVectorRef) const;
   // min over the cones of one of their step functions.
   double smallest_step(ConstVectorRef v, ConstVectorRef dv, StepOfCone step) const;
+  using TermOfCone = void (Cone::*)(ConstVectorRef, ConstVectorRef, double, ConstVectorRef,
+                                    ConstVectorRef, const ConeScaling::Block&, VectorRef) const;
+  // One of the combined-term functions of every cone, block by block.
+  void each_cone_term(TermOfCone term, ConstVectorRef ds_a, ConstVectorRef dz_a, double sigma_mu,
+                      ConstVectorRef lambda_s, ConstVectorRef lambda_z, const ConeScaling& scaling,
+                      VectorRef out) const;
 
   std::vector<ConeSpec> specs_;
   std::vector<std::unique_ptr<Cone>> cones_;
   std::vector<Index> offsets_;
   Index degree_ = 0;
+  PsdDirection psd_direction_;
   bool nesterov_todd_only_ = true;
 };
 

@@ -203,10 +203,12 @@ class PsdCone final : public Cone {
     w.R_inv = w.Lz.transpose();
     w.V.noalias() = lz_inv.transpose() * lz_inv;  // Z^{-1}
     w.V = w.V.selfadjointView<Eigen::Lower>();
-    // Lz' S Lz by two triangular products, made exactly symmetric.
-    Matrix s_lz = S * w.Lz.triangularView<Eigen::Lower>();
-    Matrix scaled = w.Lz.transpose().triangularView<Eigen::Upper>() * s_lz;
-    lambda_s = svec(Matrix(0.5 * (scaled + scaled.transpose())));
+    if (lambda_s.size() > 0) {
+      // Lz' S Lz by two triangular products, made exactly symmetric.
+      const Matrix s_lz = S * w.Lz.triangularView<Eigen::Lower>();
+      const Matrix scaled = w.Lz.transpose().triangularView<Eigen::Upper>() * s_lz;
+      lambda_s = svec(Matrix(0.5 * (scaled + scaled.transpose())));
+    }
     if (lambda_z.size() > 0) lambda_z = svec(Matrix::Identity(n_, n_));
     w.Ls = chol_s.matrixL();
     w.S = std::move(S);
@@ -235,7 +237,7 @@ class PsdCone final : public Cone {
       const Matrix scaled = w.Ls.transpose().triangularView<Eigen::Upper>() * z_ls;
       lambda_z = svec(Matrix(0.5 * (scaled + scaled.transpose())));
     }
-    lambda_s = svec(Matrix::Identity(n_, n_));
+    if (lambda_s.size() > 0) lambda_s = svec(Matrix::Identity(n_, n_));
     w.Lz = chol_z.matrixL();
     w.Z = std::move(Z);
     block = std::move(w);
@@ -326,6 +328,25 @@ class PsdCone final : public Cone {
     }
     Matrix term = symmetric_two_sided_product(w->V_inv, smat(ds_a, n_), smat(dz_a, n_));
     term = sigma_mu * w->V_inv - w->Z - term;
+    out = svec(term);
+  }
+
+  // HKM (lambda_z = e, W(U) = Lz^{-1} U Lz^{-T} with Z = Lz Lz'): W'(U) = Lz^{-T} U Lz^{-1} takes
+  // lambda_s = Lz' S Lz to S, e to Z^{-1} = V, and (W^{-T} ds) o (W dz) = sym(Lz' dS dZ Lz^{-T})
+  // to sym(dS dZ V), so
+  //   out = svec(-S - (V dZ dS + dS dZ V) / 2 + sigma_mu V):
+  // two GEMMs instead of the default's scaled vectors (four triangular products, a GEMM and the
+  // congruence W').
+  void combined_term(ConstVectorRef ds_a, ConstVectorRef dz_a, double sigma_mu,
+                     ConstVectorRef lambda_s, ConstVectorRef lambda_z,
+                     const ConeScaling::Block& block, VectorRef out) const override {
+    const auto* w = std::get_if<PsdScaling>(&block);
+    if (direction_ != PsdDirection::hkm || w == nullptr || w->direction != PsdDirection::hkm) {
+      Cone::combined_term(ds_a, dz_a, sigma_mu, lambda_s, lambda_z, block, out);
+      return;
+    }
+    Matrix term = symmetric_two_sided_product(w->V, smat(dz_a, n_), smat(ds_a, n_));
+    term = sigma_mu * w->V - w->S - term;
     out = svec(term);
   }
 

@@ -15,6 +15,8 @@
 // U -> (S U Z^{-1} + Z^{-1} U S) / 2 for HKM (cone_scaling.hpp). The hkm_dual direction has
 // ls = e instead and forms H^{-1} only; there the same row reads dz = W^{-1}(ls \ ds_rhs) - H^{-1}
 // ds, and the KKT solves take their z-rows multiplied by H^{-1} (KktSolver::solve_inverse_z_rows).
+// Outside NT the scaled points are never formed: the predictor's step comes from the unscaled
+// direction and W'(lz \ ds_rhs) (or W^{-1}(ls \ ds_rhs)) from the cones' closed forms.
 #include "engine/homogeneous_ipm.hpp"
 
 #include <algorithm>
@@ -86,12 +88,10 @@ Metrics HomogeneousIpm::evaluate_unscaled() const {
   return evaluate(problem_, unscale(equilibration_, it_), it_.tau);
 }
 
-// With the z-rows multiplied by H^{-1} (hkm_dual) nothing reads lambda_z = W z
-// (predictor_corrector), so the PSD blocks skip its two triangular products.
+// lambda = W z = W^{-T} s of the NT cones: the HKM and hkm_dual PSD blocks' scaled points are
+// not formed, as the unscaled route of predictor_corrector reads none of them.
 bool HomogeneousIpm::update_scaling() {
-  if (kkt_->inverse_z_rows())
-    return cones_.update_scaling(it_.s, it_.z, scaling_, lambda_, kkt_->inverse_factor());
-  return cones_.update_scaling(it_.s, it_.z, scaling_, lambda_, lambda_z_, kkt_->inverse_factor());
+  return cones_.update_scaling(it_.s, it_.z, scaling_, lambda_, kkt_->inverse_factor());
 }
 
 bool HomogeneousIpm::factor() {
@@ -132,7 +132,7 @@ void HomogeneousIpm::form_h_inverse_rz() {
 Vector HomogeneousIpm::complementarity_term(const Vector& ds_rhs) const {
   const Index m = scaled_.num_cone_rows();
   Vector lambda_div(m), w_lambda_div(m);
-  cones_.jordan_division(lambda_z_, ds_rhs, lambda_div);
+  cones_.jordan_division(lambda_, ds_rhs, lambda_div);
   scaling_.apply(ScalingOperator::W_transpose, lambda_div, w_lambda_div);
   return w_lambda_div;
 }
@@ -197,26 +197,16 @@ void HomogeneousIpm::solve_direction(double eta, const Vector& w_lambda_div, dou
   d.ds = -eta * res_.rz - P.G * d.dx + d.dtau * P.h;
 }
 
-// W dz and W^{-T} ds of the predictor (its step length and Mehrotra's second-order term).
-// Its complementarity row lz o (W^{-T} ds) + ls o (W dz) = -ls o lz gives
-// W^{-T} ds = lz \ (-ls o lz - ls o W dz), for NT -lambda - W dz (Jordan division by lambda is
-// unique), which saves one product with the scaling per iteration; the two differ by the KKT
-// solve's residual only, which these heuristics do not feel. Not used with the z-rows
-// multiplied by H^{-1} (predictor_corrector).
+// W dz and W^{-T} ds of the NT predictor (its step length and Mehrotra's second-order term).
+// Its complementarity row lambda o (W^{-T} ds + W dz) = -lambda o lambda gives W^{-T} ds =
+// -lambda - W dz (Jordan division by lambda is unique), which saves one product with the scaling
+// per iteration; the two differ by the KKT solve's residual only, which these heuristics do not
+// feel. The other directions take the unscaled route (predictor_corrector).
 void HomogeneousIpm::scale_direction(Direction& d) const {
   const Index m = scaled_.num_cone_rows();
   d.dz_scaled.resize(m);
   scaling_.apply(ScalingOperator::W, d.dz, d.dz_scaled);
-  if (cones_.nesterov_todd_only()) {
-    d.ds_scaled = -lambda_ - d.dz_scaled;
-    return;
-  }
-  Vector target(m), product(m);
-  cones_.jordan_product(lambda_, lambda_z_, target);
-  cones_.jordan_product(lambda_, d.dz_scaled, product);
-  target += product;
-  d.ds_scaled.resize(m);
-  cones_.jordan_division(lambda_z_, -target, d.ds_scaled);
+  d.ds_scaled = -lambda_ - d.dz_scaled;
 }
 
 // The step to the boundary of s, z in K and tau, kappa >= 0: per cone a verified lower bound at
@@ -228,13 +218,13 @@ double HomogeneousIpm::max_step(const Direction& d) const {
                   cones_.max_step_lower_bound(it_.z, d.dz, scaling_, ScalingSide::z)));
 }
 
-// The same from the scaled directions (scale_direction): s + alpha ds in K <=> ls + alpha
-// W^{-T} ds in K, as W^{-T} maps K onto K (and z likewise with lz and W); for NT lambda is
-// diagonal in the PSD blocks, for HKM lz = e, so no Cholesky factor is needed there. Used for
-// the predictor, whose step only sets sigma.
+// The same from the scaled directions (scale_direction): s + alpha ds in K <=> lambda + alpha
+// W^{-T} ds in K, as W^{-T} maps K onto K (and z likewise with W); the NT lambda is diagonal in
+// the PSD blocks, so no Cholesky factor is needed there. Used for the NT predictor, whose step
+// only sets sigma.
 double HomogeneousIpm::max_step_scaled(const Direction& d) const {
   return limit_by_tau_kappa(d, std::min(cones_.max_step_lower_bound(lambda_, d.ds_scaled),
-                                        cones_.max_step_lower_bound(lambda_z_, d.dz_scaled)));
+                                        cones_.max_step_lower_bound(lambda_, d.dz_scaled)));
 }
 
 // min(alpha, the largest step keeping tau, kappa >= 0).
@@ -270,13 +260,24 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
   // product with W' is needed; with the z-rows multiplied by H^{-1}, W^{-1}(ls \ (-ls o lz)) =
   // -W^{-1} lz = -z.
   const Index m = scaled_.num_cone_rows();
-  // With the z-rows multiplied by H^{-1} nothing below needs the scaled direction: the step
+  // Outside NT (HKM or hkm_dual blocks) nothing below needs the scaled direction: the step
   // length comes from the unscaled one (from the scaling's Cholesky factors) and the combined
-  // term from Cone::inverse_combined_term.
+  // term from Cone::combined_term or Cone::inverse_combined_term, which for those PSD blocks
+  // cost two products instead of W, W^{-T} and W' of the scaled route.
   const bool inverse_rows = kkt_->inverse_z_rows();
+  const bool unscaled_affine = inverse_rows || !cones_.nesterov_todd_only();
   Direction affine;
   if (inverse_rows) {
     solve_direction(1.0, -it_.z, -it_.tau * it_.kappa, DirectionParts::all, affine);
+  } else if (unscaled_affine) {
+    // ds = -s - H dz from the complementarity row, as the scaled route had it, at the cost of
+    // dx's products with H. ds from dx and the feasibility row stalled the endgame of a Q filter
+    // with the sensitivity objective (n_k 16): almost_optimal after 38 iterations, not optimal
+    // after 28.
+    solve_direction(1.0, -it_.s, -it_.tau * it_.kappa, DirectionParts::without_x, affine);
+    affine.ds.resize(m);
+    scaling_.apply(ScalingOperator::H, affine.dz, affine.ds);
+    affine.ds = -it_.s - affine.ds;
   } else {
     solve_direction(1.0, -it_.s, -it_.tau * it_.kappa, DirectionParts::without_x, affine);
     scale_direction(affine);
@@ -284,7 +285,7 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
   double alpha_affine = 1.0;
   {
     const PhaseTimer timer(timings_.step_length_s);
-    alpha_affine = std::min(1.0, inverse_rows ? max_step(affine) : max_step_scaled(affine));
+    alpha_affine = std::min(1.0, unscaled_affine ? max_step(affine) : max_step_scaled(affine));
   }
 
   // 4. Centring sigma = (1 - alpha_aff)^3 (Mehrotra's heuristic).
@@ -292,16 +293,21 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
 
   // 5. Combined direction: centring plus the second-order term (W^{-T}ds_a) o (W dz_a).
   const double dkappa_rhs = -it_.tau * it_.kappa - affine.dtau * affine.dkappa + sigma * mu;
-  if (inverse_rows) {
+  if (unscaled_affine) {
     Vector term(m);
-    // lambda_z = lambda_s in the NT cones; the hkm_dual PSD term does not read it.
-    cones_.inverse_combined_term(affine.ds, affine.dz, sigma * mu, lambda_, lambda_, scaling_,
-                                 term);
+    // lambda_z = lambda_s = lambda in the NT cones; the PSD terms of the other directions do
+    // not read it.
+    if (inverse_rows) {
+      cones_.inverse_combined_term(affine.ds, affine.dz, sigma * mu, lambda_, lambda_, scaling_,
+                                   term);
+    } else {
+      cones_.combined_term(affine.ds, affine.dz, sigma * mu, lambda_, lambda_, scaling_, term);
+    }
     solve_direction(1.0 - sigma, term, dkappa_rhs, DirectionParts::all, combined);
     return true;
   }
   Vector lambda_sq(m), correction(m), e(m);
-  cones_.jordan_product(lambda_, lambda_z_, lambda_sq);
+  cones_.jordan_product(lambda_, lambda_, lambda_sq);
   cones_.jordan_product(affine.ds_scaled, affine.dz_scaled, correction);
   cones_.unit_element(e);
   const Vector ds_rhs = -lambda_sq - correction + sigma * mu * e;
@@ -326,10 +332,9 @@ bool HomogeneousIpm::switch_to_dense_backend(int iteration) {
     ConeScaling scaling = scaling_;
     Vector lambda = lambda_;
     if (!cones_.update_scaling(it_.s, it_.z, scaling, lambda, dense->inverse_factor()))
-      return false;  // NT only (above): lambda_z_ = lambda_ stays
+      return false;
     scaling_ = std::move(scaling);
     lambda_ = std::move(lambda);
-    lambda_z_ = lambda_;
   }
   backend_switch_ = fmt::format(
       "KKT solves switched from {} to dense at iteration {} (refined "

@@ -52,8 +52,7 @@ class HomogeneousIpm {
         direction_(prepared.direction),
         cones_(scaled_.cones, direction_),
         scaling_(scaled_.cones),
-        lambda_(scaled_.num_cone_rows()),
-        lambda_z_(scaled_.num_cone_rows()),
+        lambda_(Vector::Zero(scaled_.num_cone_rows())),
         backend_(prepared.backend.get()) {
     kkt_.emplace(scaled_, *backend_, options_, direction_);
   }
@@ -100,8 +99,7 @@ class HomogeneousIpm {
   PsdDirection direction_;  // resolved (PreparedProblem::direction)
   ConeSet cones_;
   ConeScaling scaling_;
-  Vector lambda_;        // W^{-T} s (= W z for NT)
-  Vector lambda_z_;      // W z (e in HKM PSD blocks; not formed with H^{-1}-multiplied z-rows)
+  Vector lambda_;        // W z = W^{-T} s of the NT cones (the other PSD blocks' segments unused)
   KktBackend* backend_;  // the prepared backend, or fallback_ after a switch to dense
   std::unique_ptr<KktBackend> fallback_;
   std::optional<KktSolver> kkt_;
