@@ -1,10 +1,17 @@
 // tune_allocator_for_repeated_solves, checked by what glibc reports of its heap (mallinfo2):
 // by default an 8 MiB block is its own mmap and goes back to the system when freed; after the
-// tuning it comes from the heap and stays there, free, for the next solve. ctest runs every
-// test case in its own process, so the process-wide setting reaches no other test.
+// tuning it comes from the heap and stays there, free, for the next solve. prefault_heap, checked
+// by the kernel's count of this process's page faults (getrusage). ctest runs every test case in
+// its own process, so the process-wide settings reach no other test.
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
+
+#include <fstream>
+#include <string>
+
+#include <sys/mman.h>
+#include <sys/resource.h>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -13,6 +20,7 @@
 #include <catch2/catch.hpp>
 
 #include "qshape/solver/allocator.hpp"
+#include "skip.hpp"
 
 namespace qs = qshape::solver;
 
@@ -69,4 +77,67 @@ TEST_CASE("allocator tuning keeps freed large blocks in the heap", "[allocator]"
   CHECK(tuned.mmapped_while_held < kBytes);
   CHECK(tuned.free_after_release >= kBytes);  // kept for the next allocation
 #endif
+}
+
+namespace {
+
+long minor_faults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
+// Page faults of writing every byte of a fresh heap block of kBytes.
+long faults_of_fresh_block() {
+  const long before = minor_faults();
+  auto* block = static_cast<unsigned char*>(std::malloc(kBytes));
+  REQUIRE(block != nullptr);
+  std::memset(block, 1, kBytes);
+  const long faults = minor_faults() - before;
+  const unsigned char last = block[kBytes - 1];
+  std::free(block);
+  REQUIRE(last == 1);
+  return faults;
+}
+
+}  // namespace
+
+TEST_CASE("prefault_heap: a solve's first touch of the heap without a page fault per 4 KiB",
+          "[allocator]") {
+  CHECK(qs::to_string(qs::HeapPrefault::huge_pages) == "huge_pages");
+  CHECK(qs::to_string(qs::HeapPrefault::not_offered) == "not_offered");
+  CHECK(qs::to_string(qs::HeapPrefault::unsupported) == "unsupported");
+  if (!kGlibcAllocator) {
+    CHECK(qs::prefault_heap(kBytes) == qs::HeapPrefault::unsupported);
+    return;
+  }
+  REQUIRE(qs::tune_allocator_for_repeated_solves() == qs::AllocatorTuning::applied);
+  std::string thp_mode;
+  std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), thp_mode);
+  constexpr long kSmallPages = static_cast<long>(kBytes / 4096);
+  // The counter sees the faults of fresh memory: each 4 KiB page of a new mapping faults once
+  // (unless the kernel gives every process huge pages anyway, THP "always").
+  {
+    void* mapping =
+        mmap(nullptr, kBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    REQUIRE(mapping != MAP_FAILED);
+    const long before = minor_faults();
+    std::memset(mapping, 1, kBytes);
+    const long faults = minor_faults() - before;
+    munmap(mapping, kBytes);
+    INFO("THP mode '" << thp_mode << "', faults of a fresh 8 MiB mapping: " << faults);
+    if (thp_mode.find("[always]") == std::string::npos) CHECK(faults >= kSmallPages / 2);
+  }
+  const qs::HeapPrefault prefault = qs::prefault_heap(4 * kBytes);
+  if (prefault != qs::HeapPrefault::huge_pages)
+    return qshape::testing::skip_check(
+        "the kernel offers no transparent huge pages (prefault_heap: " +
+            std::string(qs::to_string(prefault)) + ", THP mode '" + thp_mode + "')",
+        qshape::testing::SkipKind::not_applicable);
+  // The prefaulted heap serves the next blocks: at most the block's edges fault, not 2048 pages.
+  // (This process's earlier test cases may have left free heap, which serves it as well: ctest
+  // runs each case in a fresh process.)
+  const long after_prefault = faults_of_fresh_block();
+  INFO("after prefault_heap: " << after_prefault);
+  CHECK(after_prefault <= kSmallPages / 8);
 }

@@ -27,6 +27,7 @@
 #include "qshape/filters/qdesign/qfilter_memory.hpp"
 #include "qshape/filters/systems/elementary_filters.hpp"
 #include "qshape/filters/systems/frequency_response.hpp"
+#include "qshape/solver/allocator.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
 
 namespace qshape::cli {
@@ -325,7 +326,13 @@ ExitCode run_qfilter(QFilterArguments args) {
   if (args.method != "optimal" && args.method != "closed-form")
     throw std::invalid_argument("--method: expected optimal or closed-form");
   const filters::QFilterSolveOptions options = solve_options(args);
-  if (args.method == "optimal") require_design_memory(spec, options);
+  if (args.method == "optimal") {
+    require_design_memory(spec, options);
+    // The design touches at least half of its estimate (which counts what it can hold at once;
+    // qfilter_memory_test measures 0.8-0.9 of it): fault that much in at once, as huge pages.
+    solver::prefault_heap(
+        static_cast<std::size_t>(filters::estimated_design_bytes(spec, options) / 2));
+  }
   if (!args.export_sdpa.empty()) {
     if (args.method != "optimal")
       throw std::invalid_argument("--export-sdpa: needs --method optimal");

@@ -1,5 +1,6 @@
 #include "structured/autocorrelation.hpp"
 
+#include <algorithm>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -74,10 +75,25 @@ Index smooth_size(Index n) {
   }
 }
 
+// The bins holding lags k and -k of a circular correlation of size m >= 2L - 2 (0 <= k < L)
+// and the weight of each in the sum over both signs: lag 0 once with weight 2, lag m / 2 (only
+// L - 1 with m = 2L - 2, where it and -(L - 1) fold together) once, the others in two bins.
+struct SignBins {
+  Index bin[2];
+  double weight[2];
+  int count;
+};
+
+SignBins sign_bins(Index k, Index m) {
+  if (k == 0) return {{0, 0}, {2.0, 0.0}, 1};
+  if (2 * k == m) return {{k, 0}, {1.0, 0.0}, 1};
+  return {{k, m - k}, {1.0, 1.0}, 2};
+}
+
 }  // namespace
 
 Autocorrelation2d::Autocorrelation2d(Index size)
-    : size_(size), rows_(smooth_size(2 * size - 1)), cols_(rows_) {
+    : size_(size), rows_(smooth_size(std::max<Index>(2 * size - 2, 1))), cols_(rows_) {
   normalisation_ = 1.0 / (static_cast<double>(rows_) * static_cast<double>(cols_));
   const std::size_t real_count = static_cast<std::size_t>(rows_ * cols_);
   const std::size_t complex_count = static_cast<std::size_t>(rows_ * (cols_ / 2 + 1));
@@ -143,6 +159,16 @@ void Autocorrelation2d::compute(const Eigen::Ref<const Eigen::MatrixXd>& v) {
     spectrum[k][1] = 0.0;
   }
   fftw_execute_dft_c2r(static_cast<fftw_plan>(inverse_), spectrum, real_);
+}
+
+double Autocorrelation2d::sign_sum(Index k, Index l) const {
+  const SignBins rows = sign_bins(k, rows_), cols = sign_bins(l, cols_);
+  double sum = 0.0;
+  for (int a = 0; a < rows.count; ++a)
+    for (int b = 0; b < cols.count; ++b)
+      sum += rows.weight[a] * cols.weight[b] *
+             real_[static_cast<std::size_t>(rows.bin[a] * cols_ + cols.bin[b])];
+  return sum * normalisation_;
 }
 
 }  // namespace qshape::solver::detail

@@ -38,8 +38,7 @@ const Eigen::MatrixXd& DiagonalSumGram::compute(const Eigen::MatrixXd& s,
   autocorrelation_.compute(s_lead, v_lead);
   for (Index l = 0; l < L; ++l)
     for (Index k = l; k < L; ++k) {
-      const double value = 0.25 * (autocorrelation_.lag(k, l) + autocorrelation_.lag(k, -l) +
-                                   autocorrelation_.lag(-k, l) + autocorrelation_.lag(-k, -l));
+      const double value = 0.25 * autocorrelation_.sign_sum(k, l);
       gamma_(k, l) = value;
       gamma_(l, k) = value;
     }
@@ -75,7 +74,8 @@ const Eigen::MatrixXd& DiagonalSumGram::compute(const Eigen::MatrixXd& v) {
   autocorrelation_.compute(v_lead);
   for (Index l = 0; l < L; ++l)
     for (Index k = l; k < L; ++k) {
-      const double value = 0.5 * (autocorrelation_.lag(k, l) + autocorrelation_.lag(k, -l));
+      // R(-a, -b) = R(a, b): the sign sum is 2 (R(k, l) + R(k, -l)).
+      const double value = 0.25 * autocorrelation_.sign_sum(k, l);
       gamma_(k, l) = value;
       gamma_(l, k) = value;
     }
