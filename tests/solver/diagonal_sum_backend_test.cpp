@@ -8,6 +8,8 @@
 #include <random>
 #include <vector>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <catch2/catch.hpp>
@@ -281,6 +283,40 @@ TEST_CASE("diagonal_sum backend: KKT solves equal the dense K0 solve", "[solver]
         CHECK((d.stacked() - reference).norm() <= 1e-8 * reference.norm());
       }
     }
+}
+
+// A magnitude bound far from active has an NT scaling H = W'W with eigenvalues eta^2 (w0 +-
+// ||w1||)^2 some 1e17 apart (||w1|| = 1e4), beyond what Cholesky of the rounded H resolves; its
+// block of the low-rank form is then factored as W' itself. The solve is checked by its backward
+// error (an LU reference is no more accurate than that at this conditioning).
+TEST_CASE("diagonal_sum backend: the low-rank form with an SOC scaling beyond 1 / eps",
+          "[solver][diagonal_sum]") {
+  using Method = detail::DiagonalSumBackend::ConeBlockMethod;
+  std::mt19937 rng(20261229);
+  const ConicProblem p = random_structured_problem(rng, {3, 1, std::vector<Index>(12, 3), 1});
+  REQUIRE_FALSE(diagonal_sum_mismatch(p).has_value());
+  ConeScaling scaling = random_scaling(p.cones, rng);
+  SecondOrderScaling stiff;
+  stiff.eta = 0.7;
+  stiff.w_bar = Vector(3);
+  stiff.w_bar << 0.0, 6e3, -8e3;
+  stiff.w_bar(0) = std::sqrt(1.0 + stiff.w_bar.tail(2).squaredNorm());
+  scaling.block(4) = stiff;
+  const Eigen::MatrixXd H = scaling.dense_block(4, ScalingOperator::H);
+  INFO("the stiff block's H: smallest / largest eigenvalue "
+       << Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff() /
+              Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().maxCoeff());
+  REQUIRE(Eigen::LLT<Eigen::MatrixXd>(H).info() != Eigen::Success);
+  const Eigen::MatrixXd K = dense_k0(p, scaling);
+  detail::DiagonalSumBackend backend;
+  for (int rhs = 0; rhs < 3; ++rhs) {
+    const Vector r = random_vector(K.rows(), rng);
+    const KktSolve d = run_backend(backend, p, scaling, no_regularization(), r);
+    CHECK(backend.cone_block_method() == Method::low_rank);
+    const double backward =
+        (K * d.stacked() - r).norm() / (K.norm() * d.stacked().norm() + r.norm());
+    CHECK(backward <= 1e-13);
+  }
 }
 
 // The right sides the engine sends (a sparse rx such as -c, with an off-diagonal entry, a dense

@@ -149,18 +149,29 @@ bool DiagonalSumBackend::factor_direct(const ConeScaling& scaling, double dd) {
 //   Z = Ld (I + Ld^{-1} A_E Gamma_bb A_E' Ld^{-T}) Ld' = Ld Q blockdiag(C C', I) Q' Ld'
 // with C C' = I + R Gamma_bb R' (r x r, r = min(|E|, L + 1)). Q is orthogonal and C C' >= I,
 // so nothing is subtracted and Gamma_bb, however ill-conditioned, is never inverted or factored.
+// Ld_k is the Cholesky factor, or without regularisation W_k' of the cone's own scaling
+// (H_k = W_k' W_k) when Cholesky rejects the rounded H_k: the NT scaling of a magnitude bound far
+// from active has a condition number beyond 1 / eps, and the direct method that took over then
+// costs |E|^3 / 3 flops.
 bool DiagonalSumBackend::factor_low_rank(const ConeScaling& scaling, double dd) {
   const DiagonalSumRows& rows = *rows_;
   Eigen::MatrixXd y = rows.cone_rows;  // becomes Ld^{-1} A_E
-  d_factors_.resize(rows.other_cones.size());
+  d_inverse_factors_.resize(rows.other_cones.size());
   for (std::size_t k = 0; k < rows.other_cones.size(); ++k) {
     Eigen::MatrixXd h = scaling.dense_block(k + 1, ScalingOperator::H);
     h.diagonal().array() += dd;
-    const Eigen::LLT<Eigen::MatrixXd> llt(h);
-    if (llt.info() != Eigen::Success) return false;
-    d_factors_[k] = llt.matrixL();
     const Index o = cone_block_offsets_[k], size = h.rows();
-    d_factors_[k].triangularView<Eigen::Lower>().solveInPlace(y.middleRows(o, size));
+    const Eigen::LLT<Eigen::MatrixXd> llt(h);
+    Eigen::MatrixXd& inverse = d_inverse_factors_[k];
+    if (llt.info() == Eigen::Success) {
+      inverse = Eigen::MatrixXd::Identity(size, size);
+      llt.matrixL().solveInPlace(inverse);
+    } else if (dd == 0.0) {
+      inverse = scaling.dense_block(k + 1, ScalingOperator::W_inverse_transpose);
+    } else {
+      return false;
+    }
+    y.middleRows(o, size) = (inverse * y.middleRows(o, size)).eval();
   }
   low_rank_qr_.compute(y);
   const Index rank = std::min(y.rows(), y.cols());
@@ -174,9 +185,9 @@ bool DiagonalSumBackend::factor_low_rank(const ConeScaling& scaling, double dd) 
 // (Q' Ld^{-1} x) of the low-rank form: the cone-row vector in Q's coordinates.
 Eigen::VectorXd DiagonalSumBackend::low_rank_coordinates(const Eigen::VectorXd& x) const {
   Eigen::VectorXd t = x;
-  for (std::size_t k = 0; k < d_factors_.size(); ++k) {
-    const Index o = cone_block_offsets_[k], size = d_factors_[k].rows();
-    d_factors_[k].triangularView<Eigen::Lower>().solveInPlace(t.segment(o, size));
+  for (std::size_t k = 0; k < d_inverse_factors_.size(); ++k) {
+    const Index o = cone_block_offsets_[k], size = d_inverse_factors_[k].rows();
+    t.segment(o, size) = (d_inverse_factors_[k] * t.segment(o, size)).eval();
   }
   t.applyOnTheLeft(low_rank_qr_.householderQ().adjoint());
   return t;
@@ -189,9 +200,9 @@ Eigen::VectorXd DiagonalSumBackend::cone_block_solve(const Eigen::VectorXd& x) c
   const Index rank = inner_factor_.rows();
   t.head(rank) = inner_factor_.solve(t.head(rank));
   t.applyOnTheLeft(low_rank_qr_.householderQ());
-  for (std::size_t k = 0; k < d_factors_.size(); ++k) {
-    const Index o = cone_block_offsets_[k], size = d_factors_[k].rows();
-    d_factors_[k].transpose().triangularView<Eigen::Upper>().solveInPlace(t.segment(o, size));
+  for (std::size_t k = 0; k < d_inverse_factors_.size(); ++k) {
+    const Index o = cone_block_offsets_[k], size = d_inverse_factors_[k].rows();
+    t.segment(o, size) = (d_inverse_factors_[k].transpose() * t.segment(o, size)).eval();
   }
   return t;
 }

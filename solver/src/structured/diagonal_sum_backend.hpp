@@ -12,7 +12,8 @@
 // their block Z = H_E + dd I + A_E Gamma_bb A_E' is block diagonal plus a term of rank <= L + 1.
 // It is eliminated (ConeBlockMethod) by
 //   direct     a dense Cholesky of Z: about |E|^2 (2 L + |E| / 3) flops, cheapest for few rows;
-//   low_rank   with D = blockdiag(H_k + dd I) = Ld Ld' (3 x 3 blocks) and a Householder QR
+//   low_rank   with D = blockdiag(H_k + dd I) = Ld Ld' (3 x 3 blocks: Cholesky, or the NT
+//              factor W_k' when Cholesky rejects the rounded H_k) and a Householder QR
 //              Ld^{-1} A_E = Q [R; 0]:
 //                  Z = Ld Q blockdiag(C C', I) Q' Ld',  C C' = I + R Gamma_bb R',
 //              so Z^{-1} costs O(|E| L) per vector, its factorisation O(|E| L^2) (the QR) and
@@ -117,9 +118,9 @@ class DiagonalSumBackend final : public KktBackend {
   std::vector<Index> cone_block_offsets_;
   Eigen::LLT<Eigen::MatrixXd> schur_factor_;
   Eigen::MatrixXd kd_t_, gamma_bb_;  // Kd' and Gamma_bb of the last factorisation
-  // low_rank: the Cholesky factors Ld_k, the QR of Ld^{-1} A_E (and its R), the factor C of
-  // I + R Gamma_bb R'.
-  std::vector<Eigen::MatrixXd> d_factors_;
+  // low_rank: the inverses Ld_k^{-1} of the factors of H_k + dd I, the QR of Ld^{-1} A_E (and
+  // its R), the factor C of I + R Gamma_bb R'.
+  std::vector<Eigen::MatrixXd> d_inverse_factors_;
   Eigen::HouseholderQR<Eigen::MatrixXd> low_rank_qr_;
   Eigen::MatrixXd low_rank_r_;
   Eigen::LLT<Eigen::MatrixXd> inner_factor_;
