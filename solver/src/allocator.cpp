@@ -58,6 +58,7 @@ HeapPrefault prefault_heap(std::size_t bytes) {
   // changes nothing.
   if (mallopt(M_MMAP_THRESHOLD, kMmapThreshold) != 1) return HeapPrefault::unsupported;
   constexpr std::size_t kHugePage = std::size_t{2} << 20;
+  constexpr std::size_t kSmallPage = 4096;
   constexpr std::size_t kChunk = std::size_t{30} << 20;  // below the mmap threshold: heap memory
   constexpr std::size_t kLimit = std::size_t{kTrimThreshold} / 2;
   bytes = std::min(bytes, kLimit);
@@ -70,16 +71,17 @@ HeapPrefault prefault_heap(std::size_t bytes) {
     if (chunk == nullptr) break;
     chunks.push_back(chunk);
     done += size;
-    // The whole huge pages inside the chunk: one write to each faults in all 2 MiB of it.
+    // The whole huge pages inside the chunk are marked; then one write per 4 KiB page faults in
+    // each huge page once (and the chunk's unaligned ends, or pages the kernel had no huge page
+    // for, page by page).
     const auto start = reinterpret_cast<std::uintptr_t>(chunk);
     const std::uintptr_t first = (start + kHugePage - 1) & ~(kHugePage - 1);
     const std::uintptr_t last = (start + size) & ~(kHugePage - 1);
-    if (last <= first) continue;
-    if (madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE) != 0) {
+    if (last > first && madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE) != 0) {
       result = HeapPrefault::not_offered;
       break;
     }
-    for (std::uintptr_t page = first; page < last; page += kHugePage)
+    for (std::uintptr_t page = start; page < start + size; page += kSmallPage)
       *reinterpret_cast<volatile char*>(page) = 0;
   }
   // Freed in reverse order, the chunks merge into the heap's top, which stays (trim threshold).

@@ -4,6 +4,7 @@
 // by the kernel's count of this process's page faults (getrusage). ctest runs every test case in
 // its own process, so the process-wide settings reach no other test.
 #include <cstddef>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -128,7 +129,11 @@ TEST_CASE("prefault_heap: a solve's first touch of the heap without a page fault
     INFO("THP mode '" << thp_mode << "', faults of a fresh 8 MiB mapping: " << faults);
     if (thp_mode.find("[always]") == std::string::npos) CHECK(faults >= kSmallPages / 2);
   }
+  const long before_prefault = minor_faults();
   const qs::HeapPrefault prefault = qs::prefault_heap(4 * kBytes);
+  // Fewer than the 8192 small pages when the kernel had huge pages to give (not asserted: a
+  // fragmented machine may have none free).
+  std::printf("prefault_heap(32 MiB): %ld page faults\n", minor_faults() - before_prefault);
   if (prefault != qs::HeapPrefault::huge_pages)
     return qshape::testing::skip_check(
         "the kernel offers no transparent huge pages (prefault_heap: " +

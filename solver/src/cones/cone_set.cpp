@@ -28,9 +28,11 @@ double ConeSet::margin(ConstVectorRef v) const {
   return smallest;
 }
 
+// A point already inside (by the engine's own Cholesky test) needs no margin: its O(n^3)
+// eigenproblems are then skipped.
 void ConeSet::shift_to_interior(VectorRef v) const {
   if (cones_.empty()) return;
-  const double a = -margin(v);
+  const double a = -margin_if_outside(v);
   if (a < 0.0) return;
   Vector e(v.size());
   unit_element(e);

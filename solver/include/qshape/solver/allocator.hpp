@@ -40,7 +40,7 @@ std::string_view to_string(HeapPrefault prefault);
 
 // For a program about to solve a problem whose buffers need about `bytes`: grows the heap by that
 // much (at most 256 MiB, half the free heap tune_allocator_for_repeated_solves() keeps, so free()
-// returns none of it), marked for transparent huge pages and touched once per 2 MiB, then frees
+// returns none of it), marked for transparent huge pages and touched once per page, then frees
 // it for the solve's own allocations. Each 4 KiB page a solve touches first costs a page fault
 // (measured here at several microseconds on a virtual machine: 2600 faults at n_k 128 and 9000
 // at n_k 256 for `qshape qfilter`); one fault per 2 MiB page replaces 512 of them, and the
