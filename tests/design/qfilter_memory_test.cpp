@@ -8,11 +8,14 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "qshape/filters/qdesign/frequency_bound.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/qdesign/qfilter_memory.hpp"
 #include "skip.hpp"
@@ -123,6 +126,41 @@ TEST_CASE("memory estimate: an upper bound of the measured peak memory, within a
       CHECK(estimate <= kLoosestFactor * measured);
     }
   }
+}
+
+// Many magnitude bounds at a small n_k: the backend eliminates their 3p cone rows in O(p n)
+// memory (the low-rank form), so the estimate's cone term is 36 p n + 9 min(p, n)^2, not the
+// direct form's 9 p^2 (300 MiB at p = 2048, where the design grows by some 18 MiB).
+TEST_CASE("memory estimate: many magnitude bounds stay O(p n)", "[qfilter][memory]") {
+#ifdef __SANITIZE_ADDRESS__
+  return qshape::testing::skip_check("peak memory is not measured under AddressSanitizer",
+                                     qshape::testing::SkipKind::not_applicable);
+#endif
+  constexpr int kNk = 32, kBounds = 2048;
+  QFilterSpec spec = paper(kNk);
+  const auto csv = std::filesystem::temp_directory_path() /
+                   ("qshape_memory_bounds_" + std::to_string(getpid()) + ".csv");
+  {
+    std::ofstream out(csv);
+    out << "hz,db\n0,-50\n13200,-50\n";
+    for (int i = 0; i < kBounds; ++i) {
+      const std::string hz = std::to_string(6000.0 + 7200.0 * i / (kBounds - 1));
+      out << hz << ",-40\n";
+      spec.bounds.push_back(parse_frequency_bound(hz + ":-40"));
+    }
+  }
+  std::vector<std::string> arguments = qfilter_arguments(kNk, "structured");
+  arguments.insert(arguments.end() - 1, {"--constraints", csv.string()});
+  const double baseline_kib = peak_rss_kib(qfilter_arguments(4, "structured"));
+  const double measured = (peak_rss_kib(arguments) - baseline_kib) * 1024.0;
+  std::filesystem::remove(csv);
+  const double estimate =
+      estimated_design_bytes(spec, with_formulation(QFilterFormulation::reduced));
+  std::printf(
+      "qfilter memory, n_k %d with %d bounds: measured growth %.1f MiB, estimate %.1f MiB\n", kNk,
+      kBounds + 2, measured / 1048576.0, estimate / 1048576.0);
+  CHECK(estimate + kMeasurementNoise >= measured);
+  CHECK(estimate <= kLoosestFactor * measured + kMeasurementNoise);
 }
 
 TEST_CASE("memory guard: a design above the limit is refused naming fir_order",

@@ -32,8 +32,11 @@ double estimated_design_bytes(const QFilterSpec& spec, const QFilterSolveOptions
   // factor of Z, Lz' S Lz) and a second FFT spectrum for the cross-correlation: about 70 n^2
   // doubles measured against NT's 64 at n_k 128 and 256.
   const bool hkm = engine_options(options).psd_direction == solver::PsdDirection::hkm;
-  if (uses_diagonal_sum_route(spec, options))
-    return kDoubleBytes * ((hkm ? 76.0 : 64.0) * n * n + 12.0 * p * n + 9.0 * p * p);
+  if (uses_diagonal_sum_route(spec, options)) {
+    const double direct_rows = std::min(p, n);  // the direct cone block's (3p)^2, p < 0.4 n
+    return kDoubleBytes *
+           ((hkm ? 76.0 : 64.0) * n * n + 36.0 * p * n + 9.0 * direct_rows * direct_rows);
+  }
   double variables = options.formulation == QFilterFormulation::p_form
                          ? fir_length * (fir_length - 1.0) / 2.0 + fir_length + 1.0
                          : n * (n + 1.0) / 2.0;

@@ -7,8 +7,12 @@
 // Estimates (bytes, doubles of 8 bytes; n = L + 1 the order of the reduced form's PSD block, L the
 // FIR length of qfilter_reduced_problem.hpp, p the number of magnitude constraints):
 //   reduced form, diagonal-sum backend (solver.backend automatic or diagonal_sum):
-//       8 (64 n^2 + 12 p n + 9 p^2): the Gram matrix (2L+1)^2, the FFT buffers about 6 L^2 and
-//       some 30 dense matrices of order n in the engine; measured peak 54 n^2 doubles at n_k 512;
+//       8 (64 n^2 + 36 p n + 9 min(p, n)^2): the Gram matrix (2L+1)^2, the FFT buffers about
+//       6 L^2 and some 30 dense matrices of order n in the engine; measured peak 54 n^2 doubles
+//       at n_k 512. The magnitude bounds' 3p cone rows cost O(p n) in the low-rank elimination
+//       (measured 25-32 p n doubles at n_k 32-128 with p = 1024 and 2048) and (3p)^2 in the
+//       direct one, which the backend takes only while 3p is below about 1.2 n
+//       (DiagonalSumBackend::choose_cone_block_method);
 //   any other route (the P form, or the reduced form on a generic backend, where band bounds
 //   also put it):
 //       8 (5 v^2 + 64 n^2) with v the number of variables (P form: L (L - 1) / 2 + L + 1; reduced:
