@@ -1,14 +1,18 @@
 // The LAPACK eigensolvers of the PSD cone against Eigen's own (a second implementation), and the
 // BLAS's thread safety that parallel sweeps rely on, checked by concurrent products.
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 
 #include "dense/cholesky_inverse.hpp"
+#include "dense/householder_qr.hpp"
 #include "dense/positive_definite.hpp"
 #include "dense/symmetric_eigen.hpp"
 #include "qshape/solver/dense_kernels.hpp"
@@ -143,4 +147,30 @@ TEST_CASE("cholesky_inverse: L^-1 and A^-1 against Eigen's LU inverses", "[dense
   Eigen::MatrixXd singular = Eigen::MatrixXd::Identity(3, 3), l_inv, a_inv;
   singular(1, 1) = 0.0;
   CHECK_FALSE(qd::cholesky_inverse(singular, l_inv, a_inv));
+}
+
+// Q R reproduces A, Q is orthogonal and R upper triangular; R' R = A' A (the Gram matrix, an
+// independent route to R up to the signs of its rows).
+TEST_CASE("HouseholderQr: Q R = A by LAPACK's dgeqrf", "[dense]") {
+  for (const auto& [rows, cols] : std::initializer_list<std::pair<Eigen::Index, Eigen::Index>>{
+           {1, 1}, {9, 4}, {774, 130}, {5, 5}, {3, 6}}) {
+    CAPTURE(rows, cols);
+    const Eigen::MatrixXd a = Eigen::MatrixXd::Random(rows, cols);
+    qd::HouseholderQr qr;
+    REQUIRE(qr.compute(a));
+    const Eigen::Index k = std::min(rows, cols);
+    const Eigen::MatrixXd r = qr.r();
+    REQUIRE(r.rows() == k);
+    CHECK(r.triangularView<Eigen::StrictlyLower>().toDenseMatrix().isZero(0.0));
+    Eigen::MatrixXd padded = Eigen::MatrixXd::Zero(rows, cols);
+    padded.topRows(k) = r;
+    const Eigen::MatrixXd q = qr.householder_q() * Eigen::MatrixXd::Identity(rows, rows);
+    CHECK((q * padded - a).norm() <= 1e-13 * (1.0 + a.norm()));
+    CHECK((q.transpose() * q - Eigen::MatrixXd::Identity(rows, rows)).norm() <= 1e-13 * rows);
+    if (rows >= cols)
+      CHECK((r.transpose() * r - a.transpose() * a).norm() <= 1e-12 * (1.0 + a.squaredNorm()));
+  }
+  qd::HouseholderQr empty;
+  CHECK(empty.compute(Eigen::MatrixXd(0, 3)));
+  CHECK(empty.r().rows() == 0);
 }

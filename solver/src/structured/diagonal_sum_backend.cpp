@@ -173,9 +173,9 @@ bool DiagonalSumBackend::factor_low_rank(const ConeScaling& scaling, double dd) 
     }
     y.middleRows(o, size) = (inverse * y.middleRows(o, size)).eval();
   }
-  low_rank_qr_.compute(y);
+  if (!low_rank_qr_.compute(y)) return false;
   const Index rank = std::min(y.rows(), y.cols());
-  low_rank_r_ = low_rank_qr_.matrixQR().topRows(rank).triangularView<Eigen::Upper>();
+  low_rank_r_ = low_rank_qr_.r();
   Eigen::MatrixXd inner = Eigen::MatrixXd::Identity(rank, rank);
   inner.noalias() += low_rank_r_ * gamma_bb_ * low_rank_r_.transpose();
   inner_factor_.compute(inner);
@@ -189,7 +189,7 @@ Eigen::VectorXd DiagonalSumBackend::low_rank_coordinates(const Eigen::VectorXd& 
     const Index o = cone_block_offsets_[k], size = d_inverse_factors_[k].rows();
     t.segment(o, size) = (d_inverse_factors_[k] * t.segment(o, size)).eval();
   }
-  t.applyOnTheLeft(low_rank_qr_.householderQ().adjoint());
+  t.applyOnTheLeft(low_rank_qr_.householder_q().adjoint());
   return t;
 }
 
@@ -199,7 +199,7 @@ Eigen::VectorXd DiagonalSumBackend::cone_block_solve(const Eigen::VectorXd& x) c
   Eigen::VectorXd t = low_rank_coordinates(x);
   const Index rank = inner_factor_.rows();
   t.head(rank) = inner_factor_.solve(t.head(rank));
-  t.applyOnTheLeft(low_rank_qr_.householderQ());
+  t.applyOnTheLeft(low_rank_qr_.householder_q());
   for (std::size_t k = 0; k < d_inverse_factors_.size(); ++k) {
     const Index o = cone_block_offsets_[k], size = d_inverse_factors_[k].rows();
     t.segment(o, size) = (d_inverse_factors_[k].transpose() * t.segment(o, size)).eval();

@@ -33,8 +33,8 @@
 #include <vector>
 
 #include <Eigen/Cholesky>
-#include <Eigen/QR>
 
+#include "dense/householder_qr.hpp"
 #include "qshape/solver/kkt_backend.hpp"
 #include "structured/diagonal_sum_gram.hpp"
 #include "structured/diagonal_sum_rows.hpp"
@@ -121,7 +121,7 @@ class DiagonalSumBackend final : public KktBackend {
   // low_rank: the inverses Ld_k^{-1} of the factors of H_k + dd I, the QR of Ld^{-1} A_E (and
   // its R), the factor C of I + R Gamma_bb R'.
   std::vector<Eigen::MatrixXd> d_inverse_factors_;
-  Eigen::HouseholderQR<Eigen::MatrixXd> low_rank_qr_;
+  HouseholderQr low_rank_qr_;
   Eigen::MatrixXd low_rank_r_;
   Eigen::LLT<Eigen::MatrixXd> inner_factor_;
   Regularization used_;
