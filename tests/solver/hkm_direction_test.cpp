@@ -1,7 +1,7 @@
 // The HKM direction of the PSD blocks (psd_direction.hpp): its scaling against the formulas of
 // cone_scaling.hpp computed here from S and an explicit inverse of Z, the diagonal-sum backend's
-// KKT solves at an HKM scaling against an LU solve of the dense K0, the combined direction's term
-// against the scaled route and the dense formula, and whole solves (generated
+// KKT solves at an HKM scaling against an LU solve of the dense K0, both HKM directions' combined
+// term against the scaled route and the dense formulas, and whole solves (generated
 // problems with a planted optimum, SDPLIB with its published optima) against the NT direction.
 #include <cmath>
 #include <cstdio>
@@ -140,10 +140,15 @@ TEST_CASE("HKM scalings: the maps of cone_scaling.hpp from an explicit inverse",
   }
 }
 
-// W'(lz \ r), r = -ls o lz - (W^{-T} ds) o (W dz) + sigma_mu e, through the public scaled
-// products; for the PSD blocks also the dense -S - (V dZ dS + dS dZ V) / 2 + sigma_mu V with
-// V = Z^{-1} from an LU inverse.
-TEST_CASE("HKM: the combined direction's term by the closed form", "[solver][hkm]") {
+// Both HKM directions' z-rows term of the combined direction against the scaled route through
+// the public products, with r = -ls o lz - (W^{-T} ds) o (W dz) + sigma_mu e:
+//   hkm       W'(lz \ r), and for the PSD blocks the dense -S - (V dZ dS + dS dZ V) / 2 + sigma_mu
+//   V; hkm_dual  W^{-1}(ls \ r), and -Z - (V dS dZ + dZ dS V) / 2 + sigma_mu V (CSDP's formula),
+// with V = Z^{-1} or S^{-1} from an LU inverse.
+TEST_CASE("HKM directions: the combined direction's term by the closed forms", "[solver][hkm]") {
+  const PsdDirection direction = GENERATE(PsdDirection::hkm, PsdDirection::hkm_dual);
+  const bool dual = direction == PsdDirection::hkm_dual;
+  CAPTURE(to_string(direction));
   std::mt19937 rng(20261228);
   const std::vector<ConeSpec> cones{ConeSpec{ConeKind::psd, 5}, ConeSpec{ConeKind::nonnegative, 3},
                                     ConeSpec{ConeKind::second_order, 4},
@@ -153,29 +158,35 @@ TEST_CASE("HKM: the combined direction's term by the closed form", "[solver][hkm
   const Vector ds = random_vector(m, rng), dz = random_vector(m, rng);
   const double sigma_mu = 0.29;
   Vector ls, lz;
-  const ConeScaling scaling = psd_direction_scaling(cones, PsdDirection::hkm, s, z, ls, lz);
+  const ConeScaling scaling = psd_direction_scaling(cones, direction, s, z, ls, lz);
   Vector ds_scaled(m), dz_scaled(m), reference(m);
   scaling.apply(ScalingOperator::W_inverse_transpose, ds, ds_scaled);
   scaling.apply(ScalingOperator::W, dz, dz_scaled);
   const Vector r = -jordan_product(cones, ls, lz) - jordan_product(cones, ds_scaled, dz_scaled) +
                    sigma_mu * unit_element(cones);
-  scaling.apply(ScalingOperator::W_transpose, jordan_division(cones, lz, r), reference);
+  scaling.apply(dual ? ScalingOperator::W_inverse : ScalingOperator::W_transpose,
+                jordan_division(cones, dual ? ls : lz, r), reference);
 
-  // The engine passes the NT lambda for both points (the PSD closed form reads neither).
+  // The engine passes the NT lambda for both points (the PSD closed forms read neither).
   Vector lambda_nt;
   nt_scaling(cones, s, z, lambda_nt);
-  const detail::ConeSet set(cones, PsdDirection::hkm);
+  const detail::ConeSet set(cones, direction);
   Vector term(m);
-  set.combined_term(ds, dz, sigma_mu, lambda_nt, lambda_nt, scaling, term);
+  if (dual)
+    set.inverse_combined_term(ds, dz, sigma_mu, lambda_nt, lambda_nt, scaling, term);
+  else
+    set.combined_term(ds, dz, sigma_mu, lambda_nt, lambda_nt, scaling, term);
   CHECK((term - reference).norm() <= 1e-10 * (1.0 + reference.norm()));
   for (std::size_t k = 0; k < cones.size(); ++k) {
     if (cones[k].kind != ConeKind::psd) continue;
     const Index n = cones[k].dim, o = scaling.offset(k), size = cones[k].size();
-    const Eigen::MatrixXd V = smat(z.segment(o, size), n).partialPivLu().inverse();
+    const Eigen::MatrixXd S = smat(s.segment(o, size), n), Z = smat(z.segment(o, size), n);
     const Eigen::MatrixXd dS = smat(ds.segment(o, size), n), dZ = smat(dz.segment(o, size), n);
-    const Eigen::MatrixXd product = V * dZ * dS;
+    const Eigen::MatrixXd V = (dual ? S : Z).partialPivLu().inverse();
+    const Eigen::MatrixXd product =
+        dual ? Eigen::MatrixXd(V * dS * dZ) : Eigen::MatrixXd(V * dZ * dS);
     const Eigen::MatrixXd dense =
-        -smat(s.segment(o, size), n) - 0.5 * (product + product.transpose()) + sigma_mu * V;
+        -(dual ? Z : S) - 0.5 * (product + product.transpose()) + sigma_mu * V;
     CHECK((smat(term.segment(o, size), n) - dense).norm() <= 1e-10 * (1.0 + dense.norm()));
   }
 }

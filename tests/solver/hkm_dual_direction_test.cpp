@@ -1,9 +1,9 @@
 // The hkm_dual direction of the PSD blocks (psd_direction.hpp; its scaling is checked with HKM's
 // in hkm_direction_test.cpp): the Schur backend's solves in the form with H^{-1}-multiplied
 // z-rows against the dense K0 built from that H^{-1}, SDPLIB problems against their published
-// optima and the NT direction (the generated problems are with HKM's), the combined direction's
-// z-rows term against the scaled route and the dense formula, and the automatic choice of the
-// direction.
+// optima and the NT direction (the generated problems are with HKM's), and the automatic choice
+// of the direction. (The combined direction's z-rows term is checked with HKM's, in
+// hkm_direction_test.cpp.)
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -14,7 +14,6 @@
 
 #include <catch2/catch.hpp>
 
-#include "cones/cone_set.hpp"
 #include "qshape/solver/cone_algebra.hpp"
 #include "qshape/solver/io/sdpa_format.hpp"
 #include "qshape/solver/kkt_backend.hpp"
@@ -72,43 +71,6 @@ TEST_CASE("Schur backend: the z-rows multiplied by H^-1 against a dense K0 solve
   std::unique_ptr<KktBackend> ldl = make_sparse_ldl_backend(Options{});
   ldl->analyze(P);
   CHECK_FALSE(ldl->solve_inverse_z_rows(rx, ry, qz, dx, dy, dz));
-}
-
-// W^{-1}(ls \ r), r = -ls o lz - (W^{-T} ds) o (W dz) + sigma_mu e, through the public scaled
-// products; for the PSD blocks also the dense -Z - (S^{-1} dS dZ + dZ dS S^{-1}) / 2 +
-// sigma_mu S^{-1} with S^{-1} from an LU inverse.
-TEST_CASE("hkm_dual: the combined direction's z-rows term by CSDP's formula", "[solver][hkm]") {
-  std::mt19937 rng(20261221);
-  const std::vector<ConeSpec> cones{ConeSpec{ConeKind::psd, 5}, ConeSpec{ConeKind::nonnegative, 3},
-                                    ConeSpec{ConeKind::second_order, 4},
-                                    ConeSpec{ConeKind::psd, 3}};
-  const Vector s = random_interior(cones, rng), z = random_interior(cones, rng);
-  const Index m = s.size();
-  const Vector ds = random_vector(m, rng), dz = random_vector(m, rng);
-  const double sigma_mu = 0.37;
-  Vector ls, lz;
-  const ConeScaling scaling = psd_direction_scaling(cones, PsdDirection::hkm_dual, s, z, ls, lz);
-  Vector ds_scaled(m), dz_scaled(m), reference(m);
-  scaling.apply(ScalingOperator::W_inverse_transpose, ds, ds_scaled);
-  scaling.apply(ScalingOperator::W, dz, dz_scaled);
-  const Vector r = -jordan_product(cones, ls, lz) - jordan_product(cones, ds_scaled, dz_scaled) +
-                   sigma_mu * unit_element(cones);
-  scaling.apply(ScalingOperator::W_inverse, jordan_division(cones, ls, r), reference);
-
-  const detail::ConeSet set(cones, PsdDirection::hkm_dual);
-  Vector term(m);
-  set.inverse_combined_term(ds, dz, sigma_mu, ls, lz, scaling, term);
-  CHECK((term - reference).norm() <= 1e-10 * (1.0 + reference.norm()));
-  for (std::size_t k = 0; k < cones.size(); ++k) {
-    if (cones[k].kind != ConeKind::psd) continue;
-    const Index n = cones[k].dim, o = scaling.offset(k), size = cones[k].size();
-    const Eigen::MatrixXd S_inv = smat(s.segment(o, size), n).inverse();
-    const Eigen::MatrixXd dS = smat(ds.segment(o, size), n), dZ = smat(dz.segment(o, size), n);
-    const Eigen::MatrixXd product = S_inv * dS * dZ;
-    const Eigen::MatrixXd dense =
-        -smat(z.segment(o, size), n) - 0.5 * (product + product.transpose()) + sigma_mu * S_inv;
-    CHECK((smat(term.segment(o, size), n) - dense).norm() <= 1e-10 * (1.0 + dense.norm()));
-  }
 }
 
 TEST_CASE("hkm_dual needs a backend that solves with H^-1 alone", "[solver][hkm]") {
