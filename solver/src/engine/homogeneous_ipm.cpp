@@ -270,10 +270,10 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
   if (inverse_rows) {
     solve_direction(1.0, -it_.z, -it_.tau * it_.kappa, DirectionParts::all, affine);
   } else if (unscaled_affine) {
-    // ds = -s - H dz from the complementarity row, as the scaled route had it, at the cost of
-    // dx's products with H. ds from dx and the feasibility row stalled the endgame of a Q filter
-    // with the sensitivity objective (n_k 16): almost_optimal after 38 iterations, not optimal
-    // after 28.
+    // ds = -s - H dz from the complementarity row, as the scaled route had it (the two products
+    // with H that dx would cost too). ds from dx and the feasibility row stalled the endgame of a
+    // Q filter with the sensitivity objective (n_k 16): almost_optimal after 38 iterations, where
+    // this route reaches optimal in 28.
     solve_direction(1.0, -it_.s, -it_.tau * it_.kappa, DirectionParts::without_x, affine);
     affine.ds.resize(m);
     scaling_.apply(ScalingOperator::H, affine.dz, affine.ds);
