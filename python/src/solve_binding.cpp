@@ -42,7 +42,9 @@ options: fields of qshape::solver::Options by name: max_iterations, equilibrate,
 equilibration_iterations, equilibration_min_scale, equilibration_max_scale,
 static_regularization, static_regularization_proportional, dynamic_regularization,
 dynamic_threshold, dynamic_growth, dynamic_max_retries, refinement_max_steps,
-refinement_rel_tol, refinement_stop_ratio, max_step_fraction, verbosity (log to stderr),
+refinement_rel_tol, refinement_stop_ratio, max_step_fraction, step_fraction_rule ("automatic",
+"fixed" or "predictor_adaptive": min(max_step_fraction, 0.9 + 0.09 * the predictor's step);
+automatic takes it when a PSD block has an HKM direction), verbosity (log to stderr),
 time_limit_s, memory_limit_mib (refuse with ValueError a problem whose estimated memory on its
 backend exceeds this many MiB; 0, the default, means this machine's memory),
 backend ("automatic", "dense", "sparse_ldl", "schur", "diagonal_sum"), psd_direction ("auto",
@@ -130,6 +132,17 @@ Options make_options(const py::kwargs& kwargs) {
         throw py::value_error("psd_direction: unknown direction '" + direction +
                               "' (expected auto, nt, hkm or hkm-dual)");
       options.psd_direction = it->second;
+    } else if (name == "step_fraction_rule") {
+      const std::string rule = text(value, name);
+      const std::map<std::string, solver::StepFractionRule> rules{
+          {"automatic", solver::StepFractionRule::automatic},
+          {"fixed", solver::StepFractionRule::fixed},
+          {"predictor_adaptive", solver::StepFractionRule::predictor_adaptive}};
+      const auto it = rules.find(rule);
+      if (it == rules.end())
+        throw py::value_error("step_fraction_rule: unknown rule '" + rule +
+                              "' (expected automatic, fixed or predictor_adaptive)");
+      options.step_fraction_rule = it->second;
     } else if (name == "memory_limit_mib") {
       const int mib = integer(value, name);
       if (mib < 0) throw py::value_error(name + ": must be >= 0");

@@ -85,6 +85,7 @@ def test_bad_cones(cones, text):
     ({"tolerances": {"gap": 1e-9}}, "tolerances"),
     ({"tolerances": {"gap_abs": -1.0}}, "gap_abs"),
     ({"max_step_fraction": math.nan}, "max_step_fraction"),
+    ({"step_fraction_rule": "largest"}, "step_fraction_rule"),
 ])
 def test_bad_options(options, text):
     with pytest.raises(ValueError, match=text):

@@ -67,7 +67,7 @@ QFilterDesign compare_directions(const std::string& label, const QFilterSpec& sp
 
 }  // namespace
 
-TEST_CASE("HKM on reference.csv: NT's gamma, the reference optimum, no more iterations",
+TEST_CASE("HKM on reference.csv: NT's gamma, the reference optimum, at most 20 % more iterations",
           "[qfilter][hkm][reference]") {
   QSHAPE_REQUIRE_SHARED(csv, "qfilter/reference.csv");
   IterationTally tally;
@@ -75,8 +75,12 @@ TEST_CASE("HKM on reference.csv: NT's gamma, the reference optimum, no more iter
   for (const auto& row : qshape::testing::read_qfilter_reference(csv)) {
     INFO("reference.csv line " << row.line << ": f0 " << row.f0_hz << " m " << row.m << " nk "
                                << row.nk);
+    const int nt_before = tally.nt;
+    const int hkm_before = tally.hkm;
     const QFilterDesign d =
         compare_directions("reference line " + std::to_string(row.line), row.spec(), tally);
+    // Row by row, not only in all: at most 20 % more iterations than NT.
+    CHECK(tally.hkm - hkm_before <= 1.2 * (tally.nt - nt_before));
     if (!row.feasible) {
       CHECK(d.status == QFilterStatus::infeasible);
     } else {

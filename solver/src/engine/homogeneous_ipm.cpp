@@ -246,7 +246,8 @@ void HomogeneousIpm::take_step(const Direction& d, double alpha) {
 // Steps 2 to 5 of an iteration at the current scaling: factorisation, the constant column, the
 // affine (predictor) direction, sigma, and the combined direction. False when the factorisation
 // fails.
-bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double& sigma) {
+bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double& sigma,
+                                         double& alpha_affine) {
   // 2. Factorisation of the KKT matrix at the NT scaling of (s, z) (updated after each step).
   {
     const PhaseTimer timer(timings_.factor_s);
@@ -282,7 +283,6 @@ bool HomogeneousIpm::predictor_corrector(double mu, Direction& combined, double&
     solve_direction(1.0, -it_.s, -it_.tau * it_.kappa, DirectionParts::without_x, affine);
     scale_direction(affine);
   }
-  double alpha_affine = 1.0;
   {
     const PhaseTimer timer(timings_.step_length_s);
     alpha_affine = std::min(1.0, unscaled_affine ? max_step(affine) : max_step_scaled(affine));
@@ -378,6 +378,14 @@ void HomogeneousIpm::record(int iteration, const Metrics& m, double mu) {
   history_.push_back(r);
 }
 
+double HomogeneousIpm::step_fraction(double alpha_affine) const {
+  const bool adaptive =
+      options_.step_fraction_rule == StepFractionRule::predictor_adaptive ||
+      (options_.step_fraction_rule == StepFractionRule::automatic && !cones_.nesterov_todd_only());
+  if (!adaptive) return options_.max_step_fraction;
+  return std::min(options_.max_step_fraction, 0.9 + 0.09 * std::clamp(alpha_affine, 0.0, 1.0));
+}
+
 SolveResult HomogeneousIpm::run() {
   Metrics metrics;
   const bool started = initial_point();
@@ -437,16 +445,17 @@ SolveResult HomogeneousIpm::run() {
     // conditioning of the KKT system near the end), small problems go on with the dense one.
     Direction combined;
     double sigma = 0.0;
-    if (!predictor_corrector(mu, combined, sigma) ||
+    double alpha_affine = 1.0;
+    if (!predictor_corrector(mu, combined, sigma, alpha_affine) ||
         (kkt_->last_residual() > kFallbackResidual && switch_to_dense_backend(iteration) &&
-         !predictor_corrector(mu, combined, sigma)))
+         !predictor_corrector(mu, combined, sigma, alpha_affine)))
       return finish(SolverStatus::numerical_error, "KKT factorisation failed", iteration, metrics);
 
     // 6. Step: a fraction of the way to the boundary, at most a full step.
     double alpha = 0.0;
     {
       const PhaseTimer timer(timings_.step_length_s);
-      alpha = std::min(1.0, options_.max_step_fraction * max_step(combined));
+      alpha = std::min(1.0, step_fraction(alpha_affine) * max_step(combined));
     }
     IterationRecord& r = history_.back();
     r.sigma = sigma;

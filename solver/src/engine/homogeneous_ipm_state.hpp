@@ -76,7 +76,9 @@ class HomogeneousIpm {
   double max_step_scaled(const Direction& d) const;
   double limit_by_tau_kappa(const Direction& d, double alpha) const;
   void take_step(const Direction& d, double alpha);
-  bool predictor_corrector(double mu, Direction& combined, double& sigma);
+  // Fills sigma and the predictor's step length alpha_affine.
+  bool predictor_corrector(double mu, Direction& combined, double& sigma, double& alpha_affine);
+  double step_fraction(double alpha_affine) const;
   bool switch_to_dense_backend(int iteration);
   std::optional<SolverStatus> stop_request(int iteration, std::string& message) const;
   void record(int iteration, const Metrics& m, double mu);

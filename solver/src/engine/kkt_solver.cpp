@@ -194,6 +194,12 @@ int KktSolver::solve_without_x(const KktVector& r, const Vector& c, KktVector& d
   const int steps = refine(
       options_, target, solution, residual_norm,
       [&](const KktVector& e, ImplicitSolution& correction) {
+        // The x rows' residual of these backends is at rounding level (dz_X is formed from
+        // them). Left out of the correction while within target (the inf norm keeps it there),
+        // it costs nothing: the diagonal-sum backend's H_X rx~ of a zero rx~ takes no GEMM.
+        if (e.x.lpNorm<Eigen::Infinity>() <= target)
+          return backend_.solve_without_x(Vector::Zero(e.x.size()), e.y, e.z, c,
+                                          correction.products, correction.d.y, correction.d.z);
         return backend_.solve_without_x(e.x, e.y, e.z, c, correction.products, correction.d.y,
                                         correction.d.z);
       },

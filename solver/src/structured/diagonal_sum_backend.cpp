@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <Eigen/QR>
+
 #include "backends/kkt_assembly.hpp"
 #include "cones/symmetric_congruence.hpp"
 #include "qshape/solver/cone_scaling.hpp"
@@ -163,13 +165,20 @@ bool DiagonalSumBackend::factor_low_rank(const ConeScaling& scaling, double dd) 
     const Index o = cone_block_offsets_[k], size = h.rows();
     const Eigen::LLT<Eigen::MatrixXd> llt(h);
     Eigen::MatrixXd& inverse = d_inverse_factors_[k];
+    inverse = Eigen::MatrixXd::Identity(size, size);
     if (llt.info() == Eigen::Success) {
-      inverse = Eigen::MatrixXd::Identity(size, size);
       llt.matrixL().solveInPlace(inverse);
-    } else if (dd == 0.0) {
-      inverse = scaling.dense_block(k + 1, ScalingOperator::W_inverse_transpose);
     } else {
-      return false;
+      // H_k + dd I = [W; sqrt(dd) I]' [W; sqrt(dd) I] = R'R by a QR of the stack: a factor
+      // that never forms the rounded H_k, whose cancellation Cholesky rejected (its condition
+      // number can pass 1 / eps near the solution, with or without the regularisation dd).
+      Eigen::MatrixXd stacked(2 * size, size);
+      stacked.topRows(size) = scaling.dense_block(k + 1, ScalingOperator::W);
+      stacked.bottomRows(size) = std::sqrt(dd) * Eigen::MatrixXd::Identity(size, size);
+      const Eigen::HouseholderQR<Eigen::MatrixXd> qr(stacked);
+      const Eigen::MatrixXd r = qr.matrixQR().topRows(size).triangularView<Eigen::Upper>();
+      r.transpose().triangularView<Eigen::Lower>().solveInPlace(inverse);  // R^{-T}
+      if (!inverse.allFinite()) return false;
     }
     y.middleRows(o, size) = (inverse * y.middleRows(o, size)).eval();
   }

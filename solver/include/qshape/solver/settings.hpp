@@ -2,6 +2,7 @@
 // Options of one call to solve(). There is no global state: every call gets its own Options, so
 // any number of solves may run concurrently in different threads.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <iosfwd>
 #include <limits>
@@ -24,6 +25,18 @@ enum class BackendKind {
   diagonal_sum,  // one PSD block with diagonal-sum (Toeplitz) constraints: the reduced Q-filter
                  // problem (diagonal_sum_structure.hpp)
   custom,        // Options::custom_backend builds it (e.g. a structured Q-filter backend)
+};
+
+// How far the combined direction is followed: a fraction of the step to the boundary.
+enum class StepFractionRule : std::uint8_t {
+  // predictor_adaptive when some PSD block takes an HKM direction (hkm or hkm_dual), else fixed.
+  automatic,
+  fixed,  // Options::max_step_fraction
+  // min(max_step_fraction, 0.9 + 0.09 alpha_affine), alpha_affine the predictor's step (SDPT3's
+  // rule): after a short predictor step the iterate keeps farther from the boundary. The HKM
+  // iterates of the Q-filter problems alternate long and short steps at a fixed 0.99 (14
+  // iterations at n_k 16 where NT takes 9); with this rule they take 9.
+  predictor_adaptive,
 };
 
 // Builds a backend for the (equilibrated) problem; used when backend == BackendKind::custom.
@@ -72,6 +85,7 @@ struct Options {
   double refinement_stop_ratio = 5.0;  // stop when a step improves the residual less than this
 
   double max_step_fraction = 0.99;  // fraction of the step to the boundary, in (0, 1)
+  StepFractionRule step_fraction_rule = StepFractionRule::automatic;
   // Search direction in the PSD blocks (psd_direction.hpp). hkm needs a backend that applies H
   // itself: sparse_ldl, diagonal_sum or custom (automatic picks among them); dense and schur
   // apply W^{-T} or H^{-1}, which HKM does not form, and automatic's dense fallback is off.
