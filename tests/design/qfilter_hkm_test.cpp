@@ -148,6 +148,39 @@ TEST_CASE("HKM on 20 random configurations: NT's gamma and CSDP's", "[qfilter][h
   if (with_csdp) CHECK(compared >= 12);
 }
 
+// The sensitivity objective with the paper's notch and p point bounds of -40 dB over 6-13.2 kHz:
+// before the reduced form equalised the notch's denominator (qfilter_reduced_problem.hpp), these
+// designs stopped almost_optimal with gamma 0.997-1.001 and failed verification (the optima are
+// 1.03-1.11). Both directions, the verification, and CSDP on the P form's SDPA export.
+TEST_CASE("sensitivity objective with many bounds: verified designs at CSDP's gamma",
+          "[qfilter][hkm][csdp]") {
+  const bool with_csdp = qshape::testing::require_csdp();
+  struct Case {
+    int m, nk, bounds;
+  };
+  IterationTally tally;
+  for (const Case c : {Case{2, 32, 64}, Case{1, 32, 64}, Case{2, 32, 16}, Case{2, 64, 16}}) {
+    QFilterSpec spec = QFilterSpec::paper_notch_bandwidth(26400.0, 1000.0, 400.0, c.m, c.nk);
+    spec.objective = QFilterObjective::sensitivity_hinf;
+    for (int i = 0; i < c.bounds; ++i)
+      spec.bounds.push_back(QPointBound{6000.0 + 7200.0 * (i + 0.5) / c.bounds, -40.0});
+    INFO("m " << c.m << " nk " << c.nk << ", " << c.bounds << " bounds");
+    const QFilterDesign hkm = compare_directions(
+        "sensitivity nk " + std::to_string(c.nk) + " bounds " + std::to_string(c.bounds), spec,
+        tally);
+    REQUIRE(hkm.status == QFilterStatus::optimal);
+    CHECK(std::abs(hkm.verification.hinf_sensitivity_factor - hkm.gamma) <= 1e-6 * hkm.gamma);
+    if (!with_csdp) continue;
+    const QFilterConicProblem exported = build_qfilter_sdpa_problem(spec);
+    const auto r = qshape::testing::run_csdp(exported.problem);
+    REQUIRE(r.outcome == CsdpOutcome::solved);
+    const double gamma_csdp = exported.gamma(r.x);
+    std::printf("    csdp gamma %.10f, hkm - csdp %.2e relative\n", gamma_csdp,
+                (hkm.gamma - gamma_csdp) / gamma_csdp);
+    CHECK(std::abs(hkm.gamma - gamma_csdp) <= 1e-7 * gamma_csdp);
+  }
+}
+
 TEST_CASE("QFilterDirection::automatic: HKM for the reduced form, NT for the P form",
           "[qfilter][hkm]") {
   QFilterSolveOptions options;

@@ -1,8 +1,12 @@
 // The reduced (P-free) form of the optimal Q-filter problem: its structure, the maps x -> taps,
 // gamma, P, and agreement with the P form (an independent formulation solved by the generic
 // engine) on small cases, for the paper's objective and the sensitivity objectives.
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
+#include <limits>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -64,15 +68,56 @@ TEST_CASE("reduced problem has the diagonal-sum structure of the structured back
     const auto mismatch = qshape::solver::diagonal_sum_mismatch(r.problem);
     INFO((mismatch ? *mismatch : std::string("structure ok")));
     CHECK(!mismatch);
-    const int deg_beta = objective == QFilterObjective::k_hinf             ? 0
-                         : objective == QFilterObjective::sensitivity_hinf ? 2
-                                                                           : 3;
+    // The sensitivity objectives' beta carries the equaliser of the notch's two poles (radius
+    // 0.952): n = 24 taps each for |r|^(n+1) <= 0.3, capped at N = 8 (qfilter_reduced_problem.hpp).
+    const int equaliser = objective == QFilterObjective::k_hinf ? 0 : 2 * 8;
+    const int deg_beta = equaliser + (objective == QFilterObjective::k_hinf             ? 0
+                                      : objective == QFilterObjective::sensitivity_hinf ? 2
+                                                                                        : 3);
     CHECK(r.layout.fir_length == 8 + deg_beta);
     CHECK(r.layout.range_rows == deg_beta);
     CHECK(r.problem.num_variables() == qshape::solver::svec_size(r.layout.fir_length + 1));
     CHECK(r.problem.num_equalities() == r.layout.fir_length + deg_beta + 2);
     CHECK(r.problem.cones.size() == 4);
   }
+}
+
+// The equaliser W of the sensitivity objectives, evaluated on the unit circle from its
+// definition: beta / a is still B_nf / A_nf, and |a| = |A_nf W| varies by at most
+// ((1 + 0.3) / (1 - 0.3))^2 (each notch pole r contributes |1 - (r e^{-jw})^(n+1)|, within
+// 1 -+ |r|^(n+1) <= 1 -+ 0.3), against |A_nf|'s factor of about 170 for the paper's notch.
+TEST_CASE("the equaliser keeps g / a and flattens |a| on the unit circle", "[qfilter][reduced]") {
+  QFilterSpec spec = paper_row(2, 63);
+  spec.objective = QFilterObjective::sensitivity_hinf;
+  const ReducedFirFactors f = reduced_fir_factors(spec);
+  const int n = static_cast<int>(std::ceil(std::log(0.3) / std::log(0.952400111309246))) - 1;
+  REQUIRE(n == 24);
+  CHECK(f.equaliser.degree() == 2 * n);
+  CHECK(f.denominator.degree() == 2 + 2 * n);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double a_min = kInf, a_max = 0.0, plain_min = kInf, plain_max = 0.0, ratio_error = 0.0;
+  for (int i = 0; i <= 20000; ++i) {
+    const double w = std::numbers::pi * i / 20000.0;
+    const std::complex<double> ratio =
+        f.numerator.evaluate_unit_circle(w) / f.denominator.evaluate_unit_circle(w);
+    const std::complex<double> notch = spec.notch_numerator.evaluate_unit_circle(w) /
+                                       spec.notch_denominator.evaluate_unit_circle(w);
+    ratio_error = std::max(ratio_error, std::abs(ratio - notch));
+    const double a = std::abs(f.denominator.evaluate_unit_circle(w));
+    const double plain = std::abs(spec.notch_denominator.evaluate_unit_circle(w));
+    a_min = std::min(a_min, a);
+    a_max = std::max(a_max, a);
+    plain_min = std::min(plain_min, plain);
+    plain_max = std::max(plain_max, plain);
+  }
+  INFO("|a| from " << a_min << " to " << a_max << "; |A_nf| from " << plain_min << " to "
+                   << plain_max);
+  CHECK(ratio_error <= 1e-12);
+  CHECK(a_max / a_min <= std::pow(1.3 / 0.7, 2) * (1.0 + 1e-9));
+  CHECK(plain_max / plain_min >= 100.0);
+  // The paper's objective has no denominator to equalise.
+  spec.objective = QFilterObjective::k_hinf;
+  CHECK(reduced_fir_factors(spec).equaliser.degree() == 0);
 }
 
 TEST_CASE("diagonal recursion inverts P -> E'PE - Phi'PPhi", "[qfilter][reduced]") {

@@ -106,6 +106,32 @@ void add_bound_cones(const QFilterSpec& spec, const Border& border,
   }
 }
 
+// The equaliser of the denominator a (see ReducedFirFactors): for each root r of a with
+// |r| > kEqualisedRootRadius the factor 1 + r z^-1 + ... + (r z^-1)^n = (1 - (r z^-1)^(n+1)) /
+// (1 - r z^-1), whose roots r e^{2 pi i j / (n + 1)}, j = 1..n, lie inside the unit circle. On
+// the circle a W then has, for each such root, the factor 1 - (r e^{-jw})^(n+1) of modulus within
+// 1 -+ |r|^(n+1) in place of 1 - r e^{-jw}, whose modulus falls to 1 - |r| at the root's angle.
+// n is the smallest with |r|^(n+1) <= kEqualiserResidual, at most max_degree / (the number of
+// such roots): a narrow notch (alpha near 1) would otherwise ask for hundreds of rows.
+constexpr double kEqualisedRootRadius = 0.8;
+constexpr double kEqualiserResidual = 0.3;
+
+Polynomial denominator_equaliser(const Polynomial& a, int max_degree) {
+  std::vector<std::complex<double>> near_circle;
+  for (const std::complex<double>& r : a.roots())
+    if (std::abs(r) > kEqualisedRootRadius && std::abs(r) < 1.0) near_circle.push_back(r);
+  if (near_circle.empty()) return Polynomial{1.0};
+  const int cap = max_degree / static_cast<int>(near_circle.size());
+  std::vector<std::complex<double>> roots;
+  for (const std::complex<double>& r : near_circle) {
+    const double wanted = std::ceil(std::log(kEqualiserResidual) / std::log(std::abs(r))) - 1.0;
+    const int n = std::min(static_cast<int>(wanted), cap);
+    for (int j = 1; j <= n; ++j)
+      roots.push_back(r * std::polar(1.0, 2.0 * std::numbers::pi * j / (n + 1)));
+  }
+  return Polynomial::from_roots(roots);
+}
+
 }  // namespace
 
 Index QFilterReducedLayout::border_index(Index j) const {
@@ -129,6 +155,13 @@ ReducedFirFactors reduced_fir_factors(const QFilterSpec& spec) {
   }
   if (f.numerator.is_zero())
     throw std::invalid_argument("QFilterSpec.notch_numerator: the objective's FIR factor is zero");
+  if (spec.objective != QFilterObjective::k_hinf) {
+    // deg W <= 2 N: partial equalisers of a few taps per root (|r|^(n+1) near 1) cost more
+    // iterations than none, and longer ones cost Gram rows.
+    f.equaliser = denominator_equaliser(f.denominator, 2 * (spec.fir_order + 1));
+    f.numerator = (f.numerator * f.equaliser).trimmed();
+    f.denominator = (f.denominator * f.equaliser).trimmed();
+  }
   const int taps = spec.fir_order + 1;
   f.fir_length = std::max(taps + f.numerator.degree(), f.denominator.degree() + 1);
   return f;

@@ -66,9 +66,19 @@
 namespace qshape::filters {
 
 // The factors g = beta * theta and a of the objective (see above), and L.
+//
+// For the sensitivity objectives both carry an equaliser W of a: beta = B_nf W (times B_W), a =
+// A_nf W (times A_W), which leaves g / a and its H-infinity norm as they are. A notch's poles sit
+// at radius alpha near 1, so |A_nf| falls to about (1 - alpha) at f0 (|A_nf|^2 spans 3e4 for the
+// paper's notch), and so do the Gram rows of gamma |a|^2 - |g|^2 >= 0: the solver's dual measure
+// piled up at f0, and the iterations stalled with X indefinite by 2e-5 and gamma 5 % low. With W
+// (a truncated 1 / A_nf, qfilter_reduced_problem.cpp) |a W| on the unit circle stays within a
+// factor ((1 + 0.3) / (1 - 0.3))^2 = 3.4 per notch, for deg W = 2n more Gram rows (n = 24 for
+// alpha 0.952, at most nk + 1).
 struct ReducedFirFactors {
   Polynomial numerator{1.0};    // beta (trailing zeros trimmed)
   Polynomial denominator{1.0};  // a (trailing zeros trimmed)
+  Polynomial equaliser{1.0};    // W (1 for k_hinf), a factor of both
   int fir_length = 1;           // L = max(N + deg beta, deg a + 1)
 };
 // Throws std::invalid_argument naming the field for a bad spec (calls spec.validate()).
