@@ -168,10 +168,14 @@ bool DiagonalSumBackend::factor_low_rank(const ConeScaling& scaling, double dd) 
     inverse = Eigen::MatrixXd::Identity(size, size);
     if (llt.info() == Eigen::Success) {
       llt.matrixL().solveInPlace(inverse);
+    } else if (dd == 0.0) {
+      // H_k = W'W, whose condition number can pass 1 / eps near the solution: Ld = W', and
+      // W^{-T} in the scaling's closed form (a QR of W, below, lost all accuracy of the KKT
+      // solves in the last iterations of a 2048-bound design).
+      inverse = scaling.dense_block(k + 1, ScalingOperator::W_inverse_transpose);
     } else {
       // H_k + dd I = [W; sqrt(dd) I]' [W; sqrt(dd) I] = R'R by a QR of the stack: a factor
-      // that never forms the rounded H_k, whose cancellation Cholesky rejected (its condition
-      // number can pass 1 / eps near the solution, with or without the regularisation dd).
+      // that never forms the rounded H_k, whose cancellation Cholesky rejected.
       Eigen::MatrixXd stacked(2 * size, size);
       stacked.topRows(size) = scaling.dense_block(k + 1, ScalingOperator::W);
       stacked.bottomRows(size) = std::sqrt(dd) * Eigen::MatrixXd::Identity(size, size);
@@ -188,6 +192,15 @@ bool DiagonalSumBackend::factor_low_rank(const ConeScaling& scaling, double dd) 
   Eigen::MatrixXd inner = Eigen::MatrixXd::Identity(rank, rank);
   inner.noalias() += low_rank_r_ * gamma_bb_ * low_rank_r_.transpose();
   inner_factor_.compute(inner);
+  if (inner_factor_.info() != Eigen::Success) {
+    // I + R Gamma_bb R' >= I in exact arithmetic, but with a stiff cone scaling R grows to 1e8
+    // and the rounding of R Gamma_bb R' (about eps times its norm) can make the sum indefinite.
+    // A shift of that size restores it; the engine's refinement absorbs the difference.
+    const double shift = static_cast<double>(rank) * std::numeric_limits<double>::epsilon() *
+                         inner.diagonal().cwiseAbs().maxCoeff();
+    inner.diagonal().array() += shift;
+    inner_factor_.compute(inner);
+  }
   return inner_factor_.info() == Eigen::Success;
 }
 

@@ -12,9 +12,9 @@
 // their block Z = H_E + dd I + A_E Gamma_bb A_E' is block diagonal plus a term of rank <= L + 1.
 // It is eliminated (ConeBlockMethod) by
 //   direct     a dense Cholesky of Z: about |E|^2 (2 L + |E| / 3) flops, cheapest for few rows;
-//   low_rank   with D = blockdiag(H_k + dd I) = Ld Ld' (3 x 3 blocks: Cholesky, or R' from
-//              a QR of [W_k; sqrt(dd) I] when Cholesky rejects the rounded H_k) and a
-//              Householder QR
+//   low_rank   with D = blockdiag(H_k + dd I) = Ld Ld' (3 x 3 blocks: Cholesky; when it
+//              rejects the rounded H_k, the NT factor W_k', or with dd > 0 R' from a QR of
+//              [W_k; sqrt(dd) I]) and a Householder QR
 //              Ld^{-1} A_E = Q [R; 0]:
 //                  Z = Ld Q blockdiag(C C', I) Q' Ld',  C C' = I + R Gamma_bb R',
 //              so Z^{-1} costs O(|E| L) per vector, its factorisation O(|E| L^2) (the QR) and
