@@ -97,6 +97,19 @@ void set_tolerances(Tolerances& tolerances, py::handle value, const std::string&
   }
 }
 
+// The enumerator that `names` gives `value` of the option `option`; ValueError naming the option,
+// the unknown word and the `expected` ones otherwise.
+template <class Enum>
+Enum enumerator(const std::string& option, const std::string& value,
+                const std::map<std::string_view, Enum>& names, const std::string& kind,
+                const std::string& expected) {
+  const auto it = names.find(value);
+  if (it == names.end())
+    throw py::value_error(option + ": unknown " + kind + " '" + value + "' (expected " + expected +
+                          ")");
+  return it->second;
+}
+
 solver::BackendKind backend_from_name(const std::string& name) {
   static const std::map<std::string_view, solver::BackendKind> kinds = {
       {"automatic", solver::BackendKind::automatic},
@@ -104,11 +117,8 @@ solver::BackendKind backend_from_name(const std::string& name) {
       {"sparse_ldl", solver::BackendKind::sparse_ldl},
       {"schur", solver::BackendKind::schur},
       {"diagonal_sum", solver::BackendKind::diagonal_sum}};
-  const auto it = kinds.find(name);
-  if (it == kinds.end())
-    throw py::value_error("backend: unknown backend '" + name +
-                          "' (expected automatic, dense, sparse_ldl, schur or diagonal_sum)");
-  return it->second;
+  return enumerator("backend", name, kinds, "backend",
+                    "automatic, dense, sparse_ldl, schur or diagonal_sum");
 }
 
 Options make_options(const py::kwargs& kwargs) {
@@ -122,27 +132,20 @@ Options make_options(const py::kwargs& kwargs) {
     } else if (name == "backend") {
       options.backend = backend_from_name(text(value, name));
     } else if (name == "psd_direction") {
-      const std::string direction = text(value, name);
-      const std::map<std::string, PsdDirection> directions{{"auto", PsdDirection::automatic},
-                                                           {"nt", PsdDirection::nesterov_todd},
-                                                           {"hkm", PsdDirection::hkm},
-                                                           {"hkm-dual", PsdDirection::hkm_dual}};
-      const auto it = directions.find(direction);
-      if (it == directions.end())
-        throw py::value_error("psd_direction: unknown direction '" + direction +
-                              "' (expected auto, nt, hkm or hkm-dual)");
-      options.psd_direction = it->second;
+      static const std::map<std::string_view, PsdDirection> directions{
+          {"auto", PsdDirection::automatic},
+          {"nt", PsdDirection::nesterov_todd},
+          {"hkm", PsdDirection::hkm},
+          {"hkm-dual", PsdDirection::hkm_dual}};
+      options.psd_direction =
+          enumerator(name, text(value, name), directions, "direction", "auto, nt, hkm or hkm-dual");
     } else if (name == "step_fraction_rule") {
-      const std::string rule = text(value, name);
-      const std::map<std::string, solver::StepFractionRule> rules{
+      static const std::map<std::string_view, solver::StepFractionRule> rules{
           {"automatic", solver::StepFractionRule::automatic},
           {"fixed", solver::StepFractionRule::fixed},
           {"predictor_adaptive", solver::StepFractionRule::predictor_adaptive}};
-      const auto it = rules.find(rule);
-      if (it == rules.end())
-        throw py::value_error("step_fraction_rule: unknown rule '" + rule +
-                              "' (expected automatic, fixed or predictor_adaptive)");
-      options.step_fraction_rule = it->second;
+      options.step_fraction_rule = enumerator(name, text(value, name), rules, "rule",
+                                              "automatic, fixed or predictor_adaptive");
     } else if (name == "memory_limit_mib") {
       const int mib = integer(value, name);
       if (mib < 0) throw py::value_error(name + ": must be >= 0");

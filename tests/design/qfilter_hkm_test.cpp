@@ -65,6 +65,18 @@ QFilterDesign compare_directions(const std::string& label, const QFilterSpec& sp
   return hkm;
 }
 
+// gamma of CSDP on the P form's SDPA export of `spec` (another formulation and another solver),
+// printed beside the HKM design's.
+double csdp_gamma(const QFilterSpec& spec, double hkm_gamma) {
+  const QFilterConicProblem exported = build_qfilter_sdpa_problem(spec);
+  const auto r = qshape::testing::run_csdp(exported.problem);
+  REQUIRE(r.outcome == CsdpOutcome::solved);
+  const double gamma_csdp = exported.gamma(r.x);
+  std::printf("    csdp gamma %.10f, hkm - csdp %.2e relative\n", gamma_csdp,
+              (hkm_gamma - gamma_csdp) / gamma_csdp);
+  return gamma_csdp;
+}
+
 }  // namespace
 
 TEST_CASE("HKM on reference.csv: NT's gamma, the reference optimum, at most 20 % more iterations",
@@ -133,12 +145,7 @@ TEST_CASE("HKM on 20 random configurations: NT's gamma and CSDP's", "[qfilter][h
                                " bounds " + std::to_string(bound_count),
                            spec, tally);
     if (!has_design(hkm.status) || !with_csdp) continue;
-    const QFilterConicProblem exported = build_qfilter_sdpa_problem(spec);
-    const auto r = qshape::testing::run_csdp(exported.problem);
-    REQUIRE(r.outcome == CsdpOutcome::solved);
-    const double gamma_csdp = exported.gamma(r.x);
-    std::printf("    csdp gamma %.10f, hkm - csdp %.2e relative\n", gamma_csdp,
-                (hkm.gamma - gamma_csdp) / gamma_csdp);
+    const double gamma_csdp = csdp_gamma(spec, hkm.gamma);
     CHECK(std::abs(hkm.gamma - gamma_csdp) <= gamma_agreement(spec) * gamma_csdp);
     ++compared;
   }
@@ -171,12 +178,7 @@ TEST_CASE("sensitivity objective with many bounds: verified designs at CSDP's ga
     REQUIRE(hkm.status == QFilterStatus::optimal);
     CHECK(std::abs(hkm.verification.hinf_sensitivity_factor - hkm.gamma) <= 1e-6 * hkm.gamma);
     if (!with_csdp) continue;
-    const QFilterConicProblem exported = build_qfilter_sdpa_problem(spec);
-    const auto r = qshape::testing::run_csdp(exported.problem);
-    REQUIRE(r.outcome == CsdpOutcome::solved);
-    const double gamma_csdp = exported.gamma(r.x);
-    std::printf("    csdp gamma %.10f, hkm - csdp %.2e relative\n", gamma_csdp,
-                (hkm.gamma - gamma_csdp) / gamma_csdp);
+    const double gamma_csdp = csdp_gamma(spec, hkm.gamma);
     CHECK(std::abs(hkm.gamma - gamma_csdp) <= 1e-7 * gamma_csdp);
   }
 }
