@@ -124,8 +124,9 @@ Polynomial denominator_equaliser(const Polynomial& a, int max_degree) {
   const int cap = max_degree / static_cast<int>(near_circle.size());
   std::vector<std::complex<double>> roots;
   for (const std::complex<double>& r : near_circle) {
+    // Capped in double: for |r| within 1e-12 of 1 the wanted n does not fit an int.
     const double wanted = std::ceil(std::log(kEqualiserResidual) / std::log(std::abs(r))) - 1.0;
-    const int n = std::min(static_cast<int>(wanted), cap);
+    const int n = static_cast<int>(std::min(wanted, static_cast<double>(cap)));
     for (int j = 1; j <= n; ++j)
       roots.push_back(r * std::polar(1.0, 2.0 * std::numbers::pi * j / (n + 1)));
   }
