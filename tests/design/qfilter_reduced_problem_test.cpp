@@ -82,8 +82,8 @@ TEST_CASE("reduced problem has the diagonal-sum structure of the structured back
   }
 }
 
-// The equaliser W of the sensitivity objectives, evaluated on the unit circle from its
-// definition: beta / a is still B_nf / A_nf, and |a| = |A_nf W| varies by at most
+// The equaliser D of the sensitivity objectives, evaluated on the unit circle from its
+// definition: beta / a is still B_nf / A_nf, and |a| = |A_nf D| varies by at most
 // ((1 + 0.3) / (1 - 0.3))^2 (each notch pole r contributes |1 - (r e^{-jw})^(n+1)|, within
 // 1 -+ |r|^(n+1) <= 1 -+ 0.3), against |A_nf|'s factor of about 170 for the paper's notch.
 TEST_CASE("the equaliser keeps g / a and flattens |a| on the unit circle", "[qfilter][reduced]") {

@@ -109,7 +109,7 @@ void add_bound_cones(const QFilterSpec& spec, const Border& border,
 // The equaliser of the denominator a (see ReducedFirFactors): for each root r of a with
 // |r| > kEqualisedRootRadius the factor 1 + r z^-1 + ... + (r z^-1)^n = (1 - (r z^-1)^(n+1)) /
 // (1 - r z^-1), whose roots r e^{2 pi i j / (n + 1)}, j = 1..n, lie inside the unit circle. On
-// the circle a W then has, for each such root, the factor 1 - (r e^{-jw})^(n+1) of modulus within
+// the circle a D then has, for each such root, the factor 1 - (r e^{-jw})^(n+1) of modulus within
 // 1 -+ |r|^(n+1) in place of 1 - r e^{-jw}, whose modulus falls to 1 - |r| at the root's angle.
 // n is the smallest with |r|^(n+1) <= kEqualiserResidual, at most max_degree / (the number of
 // such roots): a narrow notch (alpha near 1) would otherwise ask for hundreds of rows.
@@ -157,7 +157,7 @@ ReducedFirFactors reduced_fir_factors(const QFilterSpec& spec) {
   if (f.numerator.is_zero())
     throw std::invalid_argument("QFilterSpec.notch_numerator: the objective's FIR factor is zero");
   if (spec.objective != QFilterObjective::k_hinf) {
-    // deg W <= 2 N: partial equalisers of a few taps per root (|r|^(n+1) near 1) cost more
+    // deg D <= 2 N: partial equalisers of a few taps per root (|r|^(n+1) near 1) cost more
     // iterations than none, and longer ones cost Gram rows.
     f.equaliser = denominator_equaliser(f.denominator, 2 * (spec.fir_order + 1));
     f.numerator = (f.numerator * f.equaliser).trimmed();

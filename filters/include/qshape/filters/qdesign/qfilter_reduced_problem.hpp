@@ -4,9 +4,10 @@
 //
 // Every objective bounds the H-infinity norm of a ratio g / a of polynomials in z^-1, where the
 // FIR g = beta * theta (convolution, length L) is linear in the taps theta (N = nk + 1 of them):
-//   k_hinf                     beta = 1,          a = 1            (||K||_inf, LMI (18))
-//   sensitivity_hinf           beta = B_nf,       a = A_nf         (||F_nf K||_inf)
-//   weighted_sensitivity_hinf  beta = B_nf B_W,   a = A_nf A_W     (||W F_nf K||_inf)
+//   k_hinf                     beta = 1,            a = 1              (||K||_inf, LMI (18))
+//   sensitivity_hinf           beta = B_nf D,       a = A_nf D         (||F_nf K||_inf)
+//   weighted_sensitivity_hinf  beta = B_nf B_W D,   a = A_nf A_W D     (||W F_nf K||_inf)
+// with D the equaliser of ReducedFirFactors (a common factor, so g / a is F_nf K or W F_nf K).
 // L = max(N + deg beta, deg a + 1) (g is zero-padded when a has the higher degree).
 //
 // Identity (the KYP lemma for FIRs; Alkire & Vandenberghe 2002): with Phi = [0 | I], E = [I | 0]
@@ -67,18 +68,18 @@ namespace qshape::filters {
 
 // The factors g = beta * theta and a of the objective (see above), and L.
 //
-// For the sensitivity objectives both carry an equaliser W of a: beta = B_nf W (times B_W), a =
-// A_nf W (times A_W), which leaves g / a and its H-infinity norm as they are. A notch's poles sit
+// For the sensitivity objectives both carry an equaliser D of a: beta = B_nf D (times B_W), a =
+// A_nf D (times A_W), which leaves g / a and its H-infinity norm as they are. A notch's poles sit
 // at radius alpha near 1, so |A_nf| falls to about (1 - alpha) at f0 (|A_nf|^2 spans 3e4 for the
 // paper's notch), and so do the Gram rows of gamma |a|^2 - |g|^2 >= 0: the solver's dual measure
-// piled up at f0, and the iterations stalled with X indefinite by 2e-5 and gamma 5 % low. With W
-// (a truncated 1 / A_nf, qfilter_reduced_problem.cpp) |a W| on the unit circle stays within a
-// factor ((1 + 0.3) / (1 - 0.3))^2 = 3.4 per notch, for deg W = 2n more Gram rows (n = 24 for
+// piled up at f0, and the iterations stalled with X indefinite by 2e-5 and gamma 5 % low. With D
+// (a truncated 1 / A_nf, qfilter_reduced_problem.cpp) |a| on the unit circle stays within a
+// factor ((1 + 0.3) / (1 - 0.3))^2 = 3.4 per notch, for deg D = 2n more Gram rows (n = 24 for
 // alpha 0.952, at most nk + 1).
 struct ReducedFirFactors {
   Polynomial numerator{1.0};    // beta (trailing zeros trimmed)
   Polynomial denominator{1.0};  // a (trailing zeros trimmed)
-  Polynomial equaliser{1.0};    // W (1 for k_hinf), a factor of both
+  Polynomial equaliser{1.0};    // D (1 for k_hinf), a factor of both
   int fir_length = 1;           // L = max(N + deg beta, deg a + 1)
 };
 // Throws std::invalid_argument naming the field for a bad spec (calls spec.validate()).
