@@ -1,7 +1,7 @@
 // Exact band bounds (q-band, sensitivity-band): the designed Q checked against the bound on a
 // 2^18-point grid computed here from the taps, gamma against the relaxation that replaces each band
-// by a grid of point bounds, the reduced and the P form against each other, and both against CSDP
-// on the P form's SDPA export.
+// by a grid of point bounds, the reduced form (diagonal-sum blocks) against the P form and against
+// the same problem on a generic backend, and both against CSDP on the P form's SDPA export.
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -14,6 +14,9 @@
 
 #include "qfilter_csdp_support.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
+#include "qshape/filters/qdesign/qfilter_problem.hpp"
+#include "qshape/filters/qdesign/qfilter_reduced_problem.hpp"
+#include "qshape/solver/diagonal_sum_structure.hpp"
 
 using namespace qshape::filters;
 using qshape::testing::CsdpOutcome;
@@ -34,9 +37,9 @@ QFilterSpec band_spec(double f0, double bw, int m, int nk, std::vector<Frequency
 }
 
 // Held-constant configurations: bands touching DC and Nyquist, an interior band, a sensitivity
-// band, m 1 and 2. (Two bands at -40 dB or lower, one of them from DC, and the sensitivity
-// objective with a band in the reduced form, end in numerical_error or almost_optimal today: the
-// engine's endgame, not the formulation, which CSDP solves.)
+// band, m 1 and 2. (Two bands at -40 and -45 dB, one of them from DC, at n_k 14 end almost_optimal
+// with a failed check, and numerical_error on the P form, which CSDP does not solve either:
+// papers/band-bounds/README.md.)
 std::vector<BandTestCase> band_test_cases() {
   return {
       {"paper, |Q| band to Nyquist",
@@ -191,6 +194,125 @@ TEST_CASE("band designs agree with CSDP on the P form's SDPA export", "[qfilter]
                 gamma_csdp, (ours.gamma - gamma_csdp) / gamma_csdp);
     CHECK(std::abs(ours.gamma - gamma_csdp) <= 1e-7 * gamma_csdp);
   }
+}
+
+// Larger held-constant configurations for the structured route (several diagonal-sum blocks):
+// two bands, m 1 and 2, bounds on |Q| and on the sensitivity factor, n_k 16 to 128.
+std::vector<BandTestCase> structured_band_cases() {
+  return {
+      {"m 1, bands from DC and to Nyquist, n_k 16",
+       band_spec(2000, 600, 1, 16, {QBandBound{0, 400, -30}, QBandBound{12000, 13200, -50}})},
+      {"paper, two |Q| bands, n_k 32", band_spec(1000, 400, 2, 32,
+                                                 {QPointBound{0, -50}, QBandBound{6000, 8000, -30},
+                                                  QBandBound{11000, 13200, -50}})},
+      {"sensitivity band, n_k 48", band_spec(1000, 400, 2, 48,
+                                             {QPointBound{0, -50}, QPointBound{13200, -50},
+                                              SensitivityBandBound{3000, 8000, 0.3}})},
+      {"paper, two |Q| bands, n_k 64",
+       band_spec(1000, 400, 2, 64, {QBandBound{6000, 8000, -30}, QBandBound{11000, 13200, -50}})},
+      {"paper, |Q| band to Nyquist, n_k 128",
+       band_spec(1000, 400, 2, 128, {QPointBound{0, -50}, QBandBound{11000, 13200, -50}})},
+      {"m 1, |Q| band to Nyquist, n_k 96",
+       band_spec(2000, 600, 1, 96, {QPointBound{0, -50}, QBandBound{10000, 13200, -45}})},
+  };
+}
+
+TEST_CASE("band bounds on the structured route, n_k 16 to 128: the grid, the relaxation, CSDP",
+          "[qfilter][band][csdp]") {
+  const bool csdp = qshape::testing::require_csdp();  // the rest runs without it
+  for (const BandTestCase& c : structured_band_cases()) {
+    INFO(c.name);
+    const QFilterDesign band = design_optimal_qfilter(c.spec, QFilterSolveOptions{});
+    INFO(band.message);
+    REQUIRE(band.status == QFilterStatus::optimal);
+    CHECK(band.solver_backend == "diagonal_sum");
+    CHECK(band.verification.constraints_check == CheckOutcome::passed);
+    for (const FrequencyBound& bound : c.spec.bounds) {
+      const auto* q = std::get_if<QBandBound>(&bound);
+      const auto* s = std::get_if<SensitivityBandBound>(&bound);
+      if (q == nullptr && s == nullptr) continue;
+      const double low = q ? q->low_hz : s->low_hz, high = q ? q->high_hz : s->high_hz;
+      const double limit = q ? q->limit() : s->limit();
+      const double peak = band_grid_maximum(c.spec, band.taps, s != nullptr, low, high);
+      INFO(describe(bound));
+      CHECK(peak <= limit * (1.0 + 1e-7));
+    }
+    // The relaxation on the one-block route (its point bounds are cones beside X).
+    const QFilterSpec relaxed = point_relaxation(c.spec);
+    // With thousands of point cones the engine ends almost_optimal (its reduced tolerances, 1e-6
+    // relative), which the margins measured here (1.1e-7 to 1.2e-5 above) leave room for.
+    const QFilterDesign grid = design_optimal_qfilter(relaxed, QFilterSolveOptions{});
+    INFO(grid.message);
+    REQUIRE(has_design(grid.status));
+    std::printf("%-44s gamma %.10f in %d iterations (%.3f s), %zu points %.10f (%+.1e)\n",
+                c.name.c_str(), band.gamma, band.iterations, band.solve_time_s,
+                relaxed.bounds.size(), grid.gamma, (band.gamma - grid.gamma) / grid.gamma);
+    CHECK(band.gamma >= grid.gamma * (1.0 - 1e-7));
+    CHECK(band.gamma <= grid.gamma * (1.0 + 1e-4));
+    // The same problem by the generic backend, and the P form by CSDP, where they are cheap.
+    if (c.spec.fir_order <= 16) {
+      QFilterSolveOptions generic;
+      generic.solver.backend = qshape::solver::BackendKind::sparse_ldl;
+      const QFilterDesign sparse = design_optimal_qfilter(c.spec, generic);
+      REQUIRE(sparse.status == QFilterStatus::optimal);
+      std::printf("    sparse_ldl %.10f (%.1e relative)\n", sparse.gamma,
+                  (band.gamma - sparse.gamma) / sparse.gamma);
+      CHECK(std::abs(band.gamma - sparse.gamma) <= 1e-7 * sparse.gamma);
+    }
+    if (csdp && c.spec.fir_order <= 32) {
+      const QFilterConicProblem exported = build_qfilter_sdpa_problem(c.spec);
+      const auto r = qshape::testing::run_csdp(exported.problem);
+      REQUIRE(r.outcome == CsdpOutcome::solved);
+      const double gamma_csdp = r.x(exported.layout.gamma_index);
+      std::printf("    CSDP on the P form %.10f (%.1e relative)\n", gamma_csdp,
+                  (band.gamma - gamma_csdp) / gamma_csdp);
+      CHECK(std::abs(band.gamma - gamma_csdp) <= 1e-7 * gamma_csdp);
+    }
+  }
+}
+
+TEST_CASE("the reduced form with band bounds has diagonal-sum blocks, one per Gram matrix",
+          "[qfilter][band]") {
+  using namespace qshape::solver;
+  const QFilterSpec spec = band_spec(
+      1000, 400, 2, 20,
+      {QPointBound{0, -50}, QBandBound{6000, 8000, -30}, SensitivityBandBound{3000, 5000, 0.3}});
+  const QFilterReducedProblem r = build_qfilter_reduced_problem(spec);
+  REQUIRE(r.structure != nullptr);
+  CHECK(r.structure->kind() == kDiagonalSumBlocksKind);
+  CHECK_FALSE(diagonal_sum_blocks_mismatch(r.problem).has_value());
+  CHECK(diagonal_sum_mismatch(r.problem).has_value());  // not the one-block structure
+  // X of order L + 1, then per band Y1 of order L_b + 3 and Y2 of order L_b, L_b = nk + 2 here
+  // (E = A_nf - B_nf K or B_nf K has degree nk + deg B_nf), then the point bound's SOC.
+  const Index L = r.layout.fir_length, band = spec.fir_order + 2;
+  const std::vector<Index> orders = {L + 1, band + 3, band, band + 3, band};
+  REQUIRE(r.problem.cones.size() == orders.size() + 1);
+  for (std::size_t k = 0; k < orders.size(); ++k) {
+    CHECK(r.problem.cones[k].kind == ConeKind::psd);
+    CHECK(r.problem.cones[k].dim == orders[k]);
+  }
+  CHECK(r.problem.cones.back().kind == ConeKind::second_order);
+  // The generic P form of the same spec has neither structure.
+  const QFilterConicProblem p_form = build_qfilter_problem(spec);
+  CHECK(diagonal_sum_blocks_mismatch(p_form.problem).has_value());
+
+  // A point inside a band of its quantity at no lower level adds no cone, and two overlapping
+  // bands of one level are one pair of blocks (their union); the design still checks all three.
+  const QFilterSpec redundant = band_spec(
+      1000, 400, 2, 20,
+      {QPointBound{13200, -50}, QBandBound{11000, 13200, -50}, QBandBound{10000, 11500, -50}});
+  const QFilterReducedProblem merged = build_qfilter_reduced_problem(redundant);
+  REQUIRE(merged.problem.cones.size() == 3);  // X, Y1, Y2
+  CHECK(merged.problem.cones[1].dim == band + 3);
+  QFilterSpec union_band = redundant;
+  union_band.bounds = {QBandBound{10000, 13200, -50}};
+  const QFilterDesign d = design_optimal_qfilter(redundant, QFilterSolveOptions{});
+  const QFilterDesign u = design_optimal_qfilter(union_band, QFilterSolveOptions{});
+  REQUIRE(d.status == QFilterStatus::optimal);
+  REQUIRE(u.status == QFilterStatus::optimal);
+  CHECK(d.verification.constraints.size() == 3);
+  CHECK(d.verification.constraints_check == CheckOutcome::passed);
+  CHECK(d.gamma == Approx(u.gamma).epsilon(1e-12));
 }
 
 TEST_CASE("a band that five taps cannot meet is infeasible, with a certificate",

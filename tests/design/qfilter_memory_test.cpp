@@ -183,13 +183,18 @@ TEST_CASE("memory guard: a design above the limit is refused naming fir_order",
   REQUIRE_THROWS_WITH(
       design_optimal_qfilter(paper(512), with_formulation(QFilterFormulation::p_form)),
       Catch::Contains("for the P form"));
-  // A band bound takes the reduced form to a generic backend, with (L + 3)^2 more variables:
-  // n_k 512 needs terabytes there instead of the diagonal-sum route's 150 MiB.
+  // A band bound adds two diagonal-sum blocks of about the order of X to the structured route:
+  // n_k 512 stays within a few times the design without it. On a generic backend its Gram
+  // variables cost (L + 3)^2 more variables, terabytes, and the design is refused.
   QFilterSpec banded = paper(512);
   banded.bounds.push_back(QBandBound{11000, 13200, -50});
-  CHECK(estimated_design_bytes(banded, QFilterSolveOptions{}) >
-        1000.0 * estimated_design_bytes(paper(512), QFilterSolveOptions{}));
-  REQUIRE_THROWS_WITH(design_optimal_qfilter(banded),
+  const double structured = estimated_design_bytes(banded, QFilterSolveOptions{});
+  CHECK(structured > 2.0 * estimated_design_bytes(paper(512), QFilterSolveOptions{}));
+  CHECK(structured < 6.0 * estimated_design_bytes(paper(512), QFilterSolveOptions{}));
+  QFilterSolveOptions generic;
+  generic.solver.backend = qshape::solver::BackendKind::sparse_ldl;
+  CHECK(estimated_design_bytes(banded, generic) > 1000.0 * structured);
+  REQUIRE_THROWS_WITH(design_optimal_qfilter(banded, generic),
                       Catch::Contains("for the reduced form on a generic backend"));
 }
 

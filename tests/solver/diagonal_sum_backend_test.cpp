@@ -233,16 +233,6 @@ Options with_backend(BackendKind kind) {
   return options;
 }
 
-// The scaling the engine would hand the backend at a random interior pair: NT-like random
-// blocks (kkt_test_support.hpp), or the HKM scaling of the PSD block (H = sym(S . Z^{-1})).
-ConeScaling scaling_for_direction(const std::vector<ConeSpec>& cones, PsdDirection direction,
-                                  std::mt19937& rng) {
-  if (direction == PsdDirection::nesterov_todd) return random_scaling(cones, rng);
-  Vector lambda_s, lambda_z;
-  return psd_direction_scaling(cones, direction, random_interior(cones, rng),
-                               random_interior(cones, rng), lambda_s, lambda_z);
-}
-
 }  // namespace
 
 TEST_CASE("diagonal_sum backend: KKT solves equal the dense K0 solve", "[solver][diagonal_sum]") {

@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "qshape/solver/cone_algebra.hpp"
+
 namespace qshape::solver::testing {
 
 ConeScaling random_scaling(const std::vector<ConeSpec>& cones, std::mt19937& rng) {
@@ -41,6 +43,14 @@ ConeScaling random_scaling(const std::vector<ConeSpec>& cones, std::mt19937& rng
     }
   }
   return scaling;
+}
+
+ConeScaling scaling_for_direction(const std::vector<ConeSpec>& cones, PsdDirection direction,
+                                  std::mt19937& rng) {
+  if (direction == PsdDirection::nesterov_todd) return random_scaling(cones, rng);
+  Vector lambda_s, lambda_z;
+  return psd_direction_scaling(cones, direction, random_interior(cones, rng),
+                               random_interior(cones, rng), lambda_s, lambda_z);
 }
 
 Eigen::MatrixXd dense_k0(const ConicProblem& P, const ConeScaling& scaling) {

@@ -14,6 +14,11 @@ namespace qshape::solver::testing {
 // An NT-like scaling with random, moderately conditioned blocks in the engine's convention.
 ConeScaling random_scaling(const std::vector<ConeSpec>& cones, std::mt19937& rng);
 
+// The scaling the engine would hand a backend at a random interior pair: random_scaling's NT-like
+// blocks, or the HKM scaling of the PSD blocks (H = sym(S . Z^{-1})).
+ConeScaling scaling_for_direction(const std::vector<ConeSpec>& cones, PsdDirection direction,
+                                  std::mt19937& rng);
+
 // K0 of kkt_backend.hpp with H from the scaling's dense blocks.
 Eigen::MatrixXd dense_k0(const ConicProblem& problem, const ConeScaling& scaling);
 

@@ -64,13 +64,27 @@ std::string band_description(std::string_view what, double low_hz, double high_h
 
 }  // namespace
 
+namespace detail {
+
+BandSumOfSquares band_sum_of_squares(const QBandBound& bound, const QFilterSpec& spec) {
+  return {band_fir_of_q(spec), spec.notch_denominator, lmi_level(bound.limit()),
+          to_rad(spec, bound.low_hz), to_rad(spec, bound.high_hz)};
+}
+
+BandSumOfSquares band_sum_of_squares(const SensitivityBandBound& bound, const QFilterSpec& spec) {
+  return {band_fir_of_sensitivity(spec), spec.notch_denominator, lmi_level(bound.limit()),
+          to_rad(spec, bound.low_hz), to_rad(spec, bound.high_hz)};
+}
+
+}  // namespace detail
+
 double QBandBound::limit() const {
   return std::pow(10.0, limit_db / 20.0);
 }
 
 BoundLmis QBandBound::lmis(const QFilterSpec& spec) const {
-  return detail::band_gram_lmis(detail::band_fir_of_q(spec), spec.notch_denominator,
-                                lmi_level(limit()), to_rad(spec, low_hz), to_rad(spec, high_hz));
+  const detail::BandSumOfSquares b = detail::band_sum_of_squares(*this, spec);
+  return detail::band_gram_lmis(b.e, b.a, b.level, b.w1, b.w2);
 }
 
 ConstraintCheck QBandBound::check(const QFilterSpec& spec, const TransferFunction& q) const {
@@ -95,8 +109,8 @@ double SensitivityBandBound::limit() const {
 }
 
 BoundLmis SensitivityBandBound::lmis(const QFilterSpec& spec) const {
-  return detail::band_gram_lmis(detail::band_fir_of_sensitivity(spec), spec.notch_denominator,
-                                lmi_level(limit()), to_rad(spec, low_hz), to_rad(spec, high_hz));
+  const detail::BandSumOfSquares b = detail::band_sum_of_squares(*this, spec);
+  return detail::band_gram_lmis(b.e, b.a, b.level, b.w1, b.w2);
 }
 
 ConstraintCheck SensitivityBandBound::check(const QFilterSpec& spec,

@@ -2,7 +2,10 @@
 // in the builder's variables x becomes F0 + sum_j c_j F_j + sum_l x_l (sum_j w_jl F_j) + ...
 #include "qdesign/bound_lmi_rows.hpp"
 
+#include "qdesign/band_gram_lmi.hpp"
+
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -58,8 +61,10 @@ void add_bound_lmis(const QFilterSpec& spec, const std::vector<solver::LinearExp
                     solver::ProblemBuilder& builder) {
   if (static_cast<Index>(theta.size()) != spec.fir_order + 1)
     throw std::logic_error("add_bound_lmis: theta must hold nk + 1 expressions");
-  for (std::size_t i = 0; i < spec.bounds.size(); ++i) {
-    const BoundLmis lmis = bound_lmis(spec.bounds[i], spec);
+  const std::vector<std::optional<FrequencyBound>> bounds = merged_band_bounds(spec.bounds);
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    if (!bounds[i]) continue;
+    const BoundLmis lmis = bound_lmis(*bounds[i], spec);
     if (lmis.lmis.empty()) continue;
     const std::string prefix = "bounds[" + std::to_string(i) + "]";
     solver::VariableBlock aux;

@@ -15,9 +15,9 @@ namespace {
 
 constexpr double kDoubleBytes = 8.0;
 
-// Band bounds take the reduced form off the diagonal-sum backend (qfilter_reduced_problem.hpp).
-bool uses_diagonal_sum_route(const QFilterSpec& spec, const QFilterSolveOptions& options) {
-  return options.formulation == QFilterFormulation::reduced && !has_bound_lmis(spec.bounds) &&
+// The reduced form on the structured backend, with or without band bounds.
+bool uses_diagonal_sum_route(const QFilterSolveOptions& options) {
+  return options.formulation == QFilterFormulation::reduced &&
          (options.solver.backend == solver::BackendKind::automatic ||
           options.solver.backend == solver::BackendKind::diagonal_sum);
 }
@@ -32,10 +32,24 @@ double estimated_design_bytes(const QFilterSpec& spec, const QFilterSolveOptions
   // factor of Z, Lz' S Lz) and a second FFT spectrum for the cross-correlation: about 70 n^2
   // doubles measured against NT's 64 at n_k 128 and 256.
   const bool hkm = engine_options(options).psd_direction == solver::PsdDirection::hkm;
-  if (uses_diagonal_sum_route(spec, options)) {
+  if (uses_diagonal_sum_route(options) && !has_bound_lmis(spec.bounds)) {
     const double direct_rows = std::min(p, n);  // the direct cone block's (3p)^2, p < 0.4 n
     return kDoubleBytes *
            ((hkm ? 76.0 : 64.0) * n * n + 36.0 * p * n + 9.0 * direct_rows * direct_rows);
+  }
+  if (uses_diagonal_sum_route(options)) {
+    // Several blocks (diagonal_sum_blocks_backend.hpp): each band adds Y1 and Y2 of orders
+    // L_b + 3 and L_b (L_b <= L + 2), and the dense Schur system holds every row: n for X,
+    // 2 L_b + 5 per band, 3 per point bound (its factor, the system and one temporary).
+    double squares = n * n;
+    double rows = n + 3.0 * p;
+    for (const FrequencyBound& bound : spec.bounds)
+      if (has_bound_lmis({bound})) {
+        const double band_length = fir_length + 2.0;
+        squares += (band_length + 3.0) * (band_length + 3.0) + band_length * band_length;
+        rows += 2.0 * band_length + 5.0;
+      }
+    return kDoubleBytes * ((hkm ? 76.0 : 64.0) * squares + 3.0 * rows * rows);
   }
   double variables = options.formulation == QFilterFormulation::p_form
                          ? fir_length * (fir_length - 1.0) / 2.0 + fir_length + 1.0
@@ -56,10 +70,10 @@ void check_design_memory(const QFilterSpec& spec, const QFilterSolveOptions& opt
   const double needed = estimated_design_bytes(spec, options);
   const double limit = design_memory_limit_bytes(options);
   if (limit <= 0.0 || needed <= limit) return;
-  const char* route =
-      uses_diagonal_sum_route(spec, options) ? "the reduced form (diagonal-sum backend)"
-      : options.formulation == QFilterFormulation::p_form ? "the P form"
-                                                          : "the reduced form on a generic backend";
+  const char* route = uses_diagonal_sum_route(options) ? "the reduced form (diagonal-sum backend)"
+                      : options.formulation == QFilterFormulation::p_form
+                          ? "the P form"
+                          : "the reduced form on a generic backend";
   throw std::invalid_argument(fmt::format(
       "QFilterSpec.fir_order: n_k = {} needs about {} for {}, more than the memory limit of {} "
       "(QFilterSolveOptions::memory_limit_bytes; 0 means this machine's memory)",

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "qdesign/band_feasibility.hpp"
+#include "qdesign/structure_options.hpp"
 
 #include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/qdesign/qfilter_memory.hpp"
@@ -56,6 +57,7 @@ QFilterDesign solve_built(const BuiltProblem& built, const solver::Options& opti
   const solver::SolveResult r = [&] {
     if (cache != nullptr) return cache->solve(built.problem, structure);
     solver::Options with_structure = options;
+    detail::adapt_to_structure(with_structure, structure.get());
     with_structure.known_structure = structure;
     return solver::solve(built.problem, with_structure);
   }();

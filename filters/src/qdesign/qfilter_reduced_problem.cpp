@@ -7,14 +7,17 @@
 #include <complex>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include <Eigen/QR>
 #include <Eigen/SparseCore>
 
-#include "qdesign/bound_lmi_rows.hpp"
+#include "qdesign/band_gram_lmi.hpp"
 #include "qdesign/named_bound_cones.hpp"
 #include "qdesign/soc3_lmi.hpp"
 #include "qshape/filters/qdesign/qfilter_problem.hpp"
@@ -89,6 +92,29 @@ void add_border_rows(const Border& border, const Eigen::MatrixXd& coefficients,
   for (Index r = 0; r < coefficients.rows(); ++r)
     builder.add_equality(border.combination(coefficients.row(r)), rhs(r),
                          prefix + "[" + std::to_string(r) + "]");
+}
+
+// The band kinds' Gram matrices Y1, Y2 as PSD blocks "bounds[i].y1", "bounds[i].y2" with their
+// identities as equality rows (band_gram_lmi.hpp), in the order of the bounds (overlapping bands
+// of one level merged).
+void add_band_blocks(const QFilterSpec& spec, const std::vector<solver::LinearExpression>& theta,
+                     solver::ProblemBuilder& builder) {
+  const std::vector<std::optional<FrequencyBound>> bounds = detail::merged_band_bounds(spec.bounds);
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    if (!bounds[i]) continue;
+    std::visit(
+        [&](const auto& bound) {
+          using Kind = std::decay_t<decltype(bound)>;
+          if constexpr (std::is_same_v<Kind, QBandBound> ||
+                        std::is_same_v<Kind, SensitivityBandBound>) {
+            detail::add_band_gram_blocks(detail::band_sum_of_squares(bound, spec), theta,
+                                         "bounds[" + std::to_string(i) + "]", builder);
+          } else {
+            static_assert(!Kind::owns_lmis, "a kind with LMIs needs its diagonal-sum blocks");
+          }
+        },
+        *bounds[i]);
+  }
 }
 
 // The cones of the frequency bounds (19): slack = constant + taps theta with theta = M b, named
@@ -212,11 +238,12 @@ QFilterReducedProblem build_qfilter_reduced_problem(const QFilterSpec& spec) {
   add_border_rows(border, t * taps_from_border, causality_rhs(spec.notch_denominator, spec.delay),
                   "causality", builder);
   add_bound_cones(spec, border, taps_from_border, builder);
-  // The band bounds' Gram matrices are further PSD blocks: no single diagonal-sum structure.
+  // The band bounds' Gram matrices are further diagonal-sum blocks.
   if (has_bound_lmis(spec.bounds)) {
     std::vector<solver::LinearExpression> theta;
     for (Index j = 0; j < n_taps; ++j) theta.push_back(border.combination(taps_from_border.row(j)));
-    detail::add_bound_lmis(spec, theta, builder);
+    add_band_blocks(spec, theta, builder);
+    builder.set_structure(std::make_shared<solver::DiagonalSumBlocksDescription>());
   } else {
     builder.set_structure(std::make_shared<solver::DiagonalSumDescription>());
   }

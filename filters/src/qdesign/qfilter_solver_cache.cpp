@@ -1,5 +1,6 @@
 #include "qshape/filters/qdesign/qfilter_solver_cache.hpp"
 
+#include "qdesign/structure_options.hpp"
 #include "qshape/solver/solver.hpp"
 
 namespace qshape::filters {
@@ -21,6 +22,7 @@ solver::SolveResult QFilterSolverCache::solve(
   } else {
     solver_.reset();  // before the new one: at most one set-up in memory
     solver::Options options = engine_options(options_);
+    detail::adapt_to_structure(options, structure.get());
     options.known_structure = std::move(structure);
     solver_ = std::make_unique<solver::Solver>(problem, options);
   }

@@ -15,9 +15,11 @@ BackendKind select_backend(const ConicProblem& problem,
                            const StructureDescription* known_structure) {
   // The builder checked the description on the unscaled problem; the equilibration keeps it
   // (diagonal_sum_structure.hpp allows any positive scaling of the PSD rows).
-  if (known_structure != nullptr && known_structure->kind() == kDiagonalSumKind)
+  if (known_structure != nullptr && (known_structure->kind() == kDiagonalSumKind ||
+                                     known_structure->kind() == kDiagonalSumBlocksKind))
     return BackendKind::diagonal_sum;
-  if (!diagonal_sum_mismatch(problem)) return BackendKind::diagonal_sum;
+  if (!diagonal_sum_mismatch(problem) || !diagonal_sum_blocks_mismatch(problem))
+    return BackendKind::diagonal_sum;
   const Index n = problem.num_variables();
   const Index p = problem.num_equalities();
   const Index m = problem.num_cone_rows();
@@ -79,7 +81,12 @@ std::unique_ptr<KktBackend> make_kkt_backend(BackendKind kind, const ConicProble
       backend = make_schur_backend(options);
       break;
     case BackendKind::diagonal_sum:
-      backend = make_diagonal_sum_backend(options);
+      // One block: the backend with the low-rank elimination of many cone rows; several: the
+      // sum of the blocks' Gram matrices.
+      backend =
+          diagonal_sum_mismatch(scaled_problem) && !diagonal_sum_blocks_mismatch(scaled_problem)
+              ? make_diagonal_sum_blocks_backend(options)
+              : make_diagonal_sum_backend(options);
       break;
     case BackendKind::custom:
       if (!options.custom_backend)

@@ -8,7 +8,6 @@
 #include <Eigen/QR>
 
 #include "backends/kkt_assembly.hpp"
-#include "cones/symmetric_congruence.hpp"
 #include "qshape/solver/cone_scaling.hpp"
 
 namespace qshape::solver {
@@ -21,16 +20,6 @@ std::unique_ptr<KktBackend> make_diagonal_sum_backend(const Options& options) {
 }  // namespace qshape::solver
 
 namespace qshape::solver::detail {
-namespace {
-
-// Right sides with at most this many entries are applied entry by entry (rank-one terms, 4 n^2
-// flops each) instead of through the 4 n^3 flops of a congruence; the margin below n covers the
-// lower speed of rank-one updates.
-bool has_few_entries(const Vector& v, Index order) {
-  return (v.array() != 0.0).count() <= std::max<Index>(2, order / 4);
-}
-
-}  // namespace
 
 void DiagonalSumBackend::analyze(const ConicProblem& scaled_problem) {
   DiagonalSumAnalysis analysis = analyze_diagonal_sum_rows(scaled_problem);
@@ -50,18 +39,7 @@ void DiagonalSumBackend::analyze(const ConicProblem& scaled_problem) {
 
 FactorStatus DiagonalSumBackend::factor(const ConeScaling& scaling, const Regularization& reg) {
   if (!rows_) throw std::logic_error("diagonal_sum backend: factor() before analyze()");
-  const PsdScaling& w = scaling.psd(0);
-  if (w.V.size() > 0) {
-    v_ = w.V;
-  } else {
-    v_.noalias() = w.R * w.R.transpose();
-  }
-  if (w.direction == PsdDirection::hkm) {
-    s_ = w.S;  // H(U) = (S U V + V U S) / 2, V = Z^{-1}
-  } else {
-    s_.resize(0, 0);  // H(U) = V U V
-  }
-  remembered_rx_.resize(0);
+  products_.set(scaling.psd(0));
   // The reduced matrices are positive definite without regularisation (A has full row rank and
   // H > 0), so the first attempt solves K0 exactly and the engine's refinement has nothing left
   // to correct; the requested regularisation, then its dynamic growth, are the fallbacks.
@@ -101,7 +79,8 @@ bool DiagonalSumBackend::factor_with(const ConeScaling& scaling, double dd,
   const DiagonalSumRows& rows = *rows_;
   const Index L = rows.leading;
   const Index border = L + 1;  // [E_cc, F_0 .. F_{L-1}]
-  const Eigen::MatrixXd& gamma = hkm() ? gram_->compute(s_, v_) : gram_->compute(v_);
+  const Eigen::MatrixXd& gamma = products_.hkm() ? gram_->compute(products_.s(), products_.v())
+                                                 : gram_->compute(products_.v());
 
   // M_DD = C_D Gamma C_D' and Kd = C_D Gamma[:, border] (both through Gamma C_D').
   const Eigen::MatrixXd gamma_cd = gamma * rows.equality.transpose();
@@ -237,75 +216,6 @@ Eigen::VectorXd DiagonalSumBackend::cone_rows_adjoint_solve(const Eigen::VectorX
   return low_rank_r_.transpose() * inner_factor_.solve(t.head(rank));
 }
 
-Eigen::MatrixXd DiagonalSumBackend::apply_h(const Eigen::MatrixXd& u) const {
-  if (!hkm()) return symmetric_congruence(v_, u);
-  Eigen::MatrixXd su(u.rows(), u.cols());
-  su.noalias() = s_ * u;
-  Eigen::MatrixXd suv(u.rows(), u.cols());
-  suv.noalias() = su * v_;
-  return 0.5 * (suv + suv.transpose());
-}
-
-double DiagonalSumBackend::h_entry(const Eigen::MatrixXd& u, Index i, Index j) const {
-  if (!hkm()) return v_.col(i).dot(u * v_.col(j));
-  return 0.5 * (s_.col(i).dot(u * v_.col(j)) + v_.col(i).dot(u * s_.col(j)));
-}
-
-Eigen::MatrixXd DiagonalSumBackend::rx_congruence(const Vector& rx_scaled,
-                                                  const Eigen::MatrixXd& rx_matrix) {
-  const Index n = v_.rows();
-  // Each entry pair (i, j) of R adds R_ij H(e_i e_j' + e_j e_i'): R_ij (v_i v_j' + v_j v_i')
-  // (v_i = V e_i) for NT, R_ij (s_i v_j' + v_j s_i' + s_j v_i' + v_i s_j') / 2 for HKM.
-  if (has_few_entries(rx_scaled, n) && hkm()) {
-    // half = S R V / 2 = sum over all (i, j) of R_ij s_i v_j' / 2; H_X R = half + half'.
-    Eigen::MatrixXd half = Eigen::MatrixXd::Zero(n, n);
-    for (Index j = 0; j < n; ++j)
-      for (Index i = j; i < n; ++i) {
-        const double r = rx_matrix(i, j);
-        if (r == 0.0) continue;
-        half.noalias() += 0.5 * r * s_.col(i) * v_.col(j).transpose();
-        if (i != j) half.noalias() += 0.5 * r * s_.col(j) * v_.col(i).transpose();
-      }
-    return half + half.transpose();
-  }
-  if (has_few_entries(rx_scaled, n)) {
-    Eigen::MatrixXd result = Eigen::MatrixXd::Zero(n, n);
-    for (Index j = 0; j < n; ++j)
-      for (Index i = j; i < n; ++i) {
-        const double r = rx_matrix(i, j);
-        if (r == 0.0) continue;
-        if (i == j) {
-          result.noalias() += r * v_.col(i) * v_.col(i).transpose();
-        } else {
-          result.noalias() += r * v_.col(i) * v_.col(j).transpose();
-          result.noalias() += r * v_.col(j) * v_.col(i).transpose();
-        }
-      }
-    return result;
-  }
-  // rx~ = alpha * remembered rx~ to rounding: H_X R is alpha times the remembered product.
-  if (remembered_rx_.size() == rx_scaled.size()) {
-    Index k = 0;
-    const double largest = remembered_rx_.cwiseAbs().maxCoeff(&k);
-    if (largest > 0.0) {
-      const double alpha = rx_scaled(k) / remembered_rx_(k);
-      const double mismatch = (rx_scaled - alpha * remembered_rx_).lpNorm<Eigen::Infinity>();
-      if (mismatch <=
-          8.0 * std::numeric_limits<double>::epsilon() * rx_scaled.lpNorm<Eigen::Infinity>())
-        return alpha * remembered_congruence_;
-    }
-  }
-  // The product of the largest rx~ at this factorisation is kept: the predictor's, whose multiple
-  // the corrector brings; the refinement solves in between have residuals for right sides,
-  // orders of magnitude smaller, and must not displace it.
-  if (remembered_rx_.size() != 0 &&
-      rx_scaled.lpNorm<Eigen::Infinity>() <= remembered_rx_.lpNorm<Eigen::Infinity>())
-    return apply_h(rx_matrix);
-  remembered_congruence_ = apply_h(rx_matrix);
-  remembered_rx_ = rx_scaled;
-  return remembered_congruence_;
-}
-
 DiagonalSumBackend::DualPart DiagonalSumBackend::solve_dual_part(const Vector& rx, const Vector& ry,
                                                                  const Vector& rz, Vector& dy,
                                                                  Vector& dz) {
@@ -320,7 +230,8 @@ DiagonalSumBackend::DualPart DiagonalSumBackend::solve_dual_part(const Vector& r
 
   // Right side B~ (H_X rx~ - rz_X) - (ry, rz_E), through the basis coordinates.
   const Eigen::MatrixXd rx_matrix = smat(rx_scaled, n);
-  part.rhs_coordinates = basis_coordinates(rx_congruence(rx_scaled, rx_matrix) - part.rz_x);
+  part.rhs_coordinates =
+      basis_coordinates(products_.rx_congruence(rx_scaled, rx_matrix) - part.rz_x);
   const Vector& coordinates = part.rhs_coordinates;
   const Vector rhs_d = rows.equality * coordinates - ry;
 
@@ -357,7 +268,7 @@ void DiagonalSumBackend::solve(const Vector& rx, const Vector& ry, const Vector&
 // dx = -(rz_X + H_X dz_X) ./ d, from the PSD rows G dx - H dz = rz with G = -diag(d) there.
 Vector DiagonalSumBackend::x_of_psd_rows(const Eigen::MatrixXd& rz_x,
                                          const Eigen::MatrixXd& dz_x) const {
-  const Eigen::MatrixXd u = -(rz_x + apply_h(dz_x));
+  const Eigen::MatrixXd u = -(rz_x + products_.apply(dz_x));
   return svec(u).cwiseQuotient(rows_->column_scale);
 }
 
@@ -392,7 +303,7 @@ bool DiagonalSumBackend::solve_without_x(const Vector& rx, const Vector& ry, con
   for (Index j = 0; j < n; ++j)
     for (Index i = j; i < n; ++i, ++k) {
       if (c(k) == 0.0) continue;
-      const double u = -(part.rz_x(i, j) + h_entry(part.dz_x, i, j));
+      const double u = -(part.rz_x(i, j) + products_.entry(part.dz_x, i, j));
       products.c_dx += c(k) * (i == j ? u : M_SQRT2 * u) / column_scale(k);
     }
   return true;

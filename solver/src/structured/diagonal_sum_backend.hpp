@@ -39,6 +39,7 @@
 #include "qshape/solver/kkt_backend.hpp"
 #include "structured/diagonal_sum_gram.hpp"
 #include "structured/diagonal_sum_rows.hpp"
+#include "structured/psd_block_products.hpp"
 
 namespace qshape::solver::detail {
 
@@ -62,7 +63,7 @@ class DiagonalSumBackend final : public KktBackend {
   InverseFactor inverse_factor() const override { return InverseFactor::omitted; }
   // Without dx = -(rz_X + H_X dz_X) ./ d, one congruence fewer: [A; G_E] dx = C coords(U) with
   // coords(U) = coords(H_X rx~ - rz_X) - Gamma w~ (w~ the coordinates of B~'w), and c'dx entry by
-  // entry (h_entry, O(n^2) each), so c must have few entries.
+  // entry (PsdBlockProducts::entry, O(n^2) each), so c must have few entries.
   bool solve_without_x(const Vector& rx, const Vector& ry, const Vector& rz, const Vector& c,
                        PrimalProducts& products, Vector& dy, Vector& dz) override;
   // dx = -(rz_X + H_X dz_X) ./ d: the PSD rows hold all of x.
@@ -77,11 +78,6 @@ class DiagonalSumBackend final : public KktBackend {
   ConeBlockMethod cone_block_method() const { return method_; }
 
  private:
-  bool hkm() const { return s_.size() > 0; }
-  // H_X(U): V U V, or (S U V + V U S) / 2 for HKM.
-  Eigen::MatrixXd apply_h(const Eigen::MatrixXd& u) const;
-  // H_X(U)_ij alone: v_i' U v_j, or (s_i' U v_j + v_i' U s_j) / 2 (O(n^2)).
-  double h_entry(const Eigen::MatrixXd& u, Index i, Index j) const;
   // dx = -(rz_X + H_X dz_X) ./ d (one product).
   Vector x_of_psd_rows(const Eigen::MatrixXd& rz_x, const Eigen::MatrixXd& dz_x) const;
   // False when a Cholesky factorisation fails or the Schur complement's smallest pivot L_ii^2
@@ -93,10 +89,6 @@ class DiagonalSumBackend final : public KktBackend {
   Eigen::VectorXd cone_block_solve(const Eigen::VectorXd& x) const;
   Eigen::VectorXd cone_rows_adjoint_solve(const Eigen::VectorXd& x) const;
   Eigen::VectorXd low_rank_coordinates(const Eigen::VectorXd& x) const;  // Q' Ld^{-1} x
-  // H_X R for R = smat(rx~): by rank-one terms when R has few entries, as a multiple of the
-  // remembered product when rx~ is a multiple of its right side, else by GEMMs (remembered when
-  // rx~ is the largest yet at this factorisation).
-  Eigen::MatrixXd rx_congruence(const Vector& rx_scaled, const Eigen::MatrixXd& rx_matrix);
   // The part of both solves before dx: dy, dz, and what dx or its products are made of.
   struct DualPart {
     Eigen::MatrixXd rz_x, dz_x;  // rz_X, dz_X = B~'w - rx~ (as matrices)
@@ -108,12 +100,7 @@ class DiagonalSumBackend final : public KktBackend {
 
   std::optional<DiagonalSumRows> rows_;
   std::optional<DiagonalSumGram> gram_;
-  Eigen::MatrixXd v_;  // NT scaling point of the PSD block, or Z^{-1} for HKM
-  Eigen::MatrixXd s_;  // HKM: the PSD block's S; empty for NT
-  // The H_X R of the largest rx~ formed by GEMMs at this factorisation, and that rx~ (empty:
-  // none yet).
-  Vector remembered_rx_;
-  Eigen::MatrixXd remembered_congruence_;
+  PsdBlockProducts products_;  // H_X of the PSD block
   ConeBlockMethod method_ = ConeBlockMethod::none;
   Eigen::LLT<Eigen::MatrixXd> z_factor_;  // cone block Z
   std::vector<Index> cone_block_offsets_;

@@ -7,4 +7,9 @@ std::optional<std::string> DiagonalSumDescription::mismatch(const ConicProblem& 
   return diagonal_sum_mismatch(problem);
 }
 
+std::optional<std::string> DiagonalSumBlocksDescription::mismatch(
+    const ConicProblem& problem) const {
+  return diagonal_sum_blocks_mismatch(problem);
+}
+
 }  // namespace qshape::solver

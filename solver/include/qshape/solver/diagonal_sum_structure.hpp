@@ -47,4 +47,25 @@ class DiagonalSumDescription : public StructureDescription {
   std::optional<std::string> mismatch(const ConicProblem& problem) const override;
 };
 
+// Several such blocks ("diagonal_sum_blocks"), which BackendKind::diagonal_sum also solves: the
+// Gram matrices of a band bound's sums of squares beside the bounded-real block.
+//   - the variables are exactly svec(X_0), .., svec(X_{B-1}), in this order, and cones 0 .. B-1
+//     are psd(n_0), .., psd(n_{B-1}) (B >= 1, each n_b >= 2) with G rows -diag(d), d > 0;
+//   - every other cone's G rows touch last-row entries (border and corner) of the blocks only;
+//   - every equality row is a sum over the blocks of
+//         sum_k tau_{b,k} diag_k(leading block of X_b) + alpha_b X_b(L_b, L_b) + f_b' b_b
+//     with any number of complete diagonals k, each with one coefficient.
+// Then the Schur complement is the sum over the blocks of the Gram matrices of their basis
+// functionals, each a 2-D autocorrelation as above, coupled only through the rows.
+std::optional<std::string> diagonal_sum_blocks_mismatch(const ConicProblem& problem);
+
+inline constexpr const char* kDiagonalSumBlocksKind = "diagonal_sum_blocks";
+
+class DiagonalSumBlocksDescription : public StructureDescription {
+ public:
+  std::string kind() const override { return kDiagonalSumBlocksKind; }
+  // diagonal_sum_blocks_mismatch(problem).
+  std::optional<std::string> mismatch(const ConicProblem& problem) const override;
+};
+
 }  // namespace qshape::solver

@@ -131,13 +131,15 @@ class KktBackend {
 };
 
 // Structural choice for BackendKind::automatic:
-//   diagonal_sum when the problem has the structure of diagonal_sum_structure.hpp;
+//   diagonal_sum when the problem has a structure of diagonal_sum_structure.hpp (one block or
+//              several);
 //   schur      when there are no equality rows or few (p <= n), the PSD cones hold most of the
 //              cone rows with a largest block of order >= 10 (SDPA-form problems), and either
 //              n <= 2000 or its estimated memory (memory_estimate.hpp) is below sparse_ldl's;
 //   dense      when n + p + m <= 300 or the KKT matrix is more than 20 % dense;
 //   sparse_ldl otherwise.
-// A known structure (Options::known_structure) of kind "diagonal_sum" gives diagonal_sum directly.
+// A known structure (Options::known_structure) of kind "diagonal_sum" or "diagonal_sum_blocks"
+// gives diagonal_sum directly.
 BackendKind select_backend(const ConicProblem& problem,
                            const StructureDescription* known_structure = nullptr);
 // The same for the PSD direction `direction`: hkm replaces dense and schur, which apply W^{-T}
@@ -168,5 +170,8 @@ std::unique_ptr<KktBackend> make_schur_backend(const Options& options);
 // The structured backend of diagonal_sum_structure.hpp (solver/src/structured/); its analyze()
 // throws std::invalid_argument with the reason when the problem lacks that structure.
 std::unique_ptr<KktBackend> make_diagonal_sum_backend(const Options& options);
+// The same for several diagonal-sum blocks ("diagonal_sum_blocks" of diagonal_sum_structure.hpp);
+// BackendKind::diagonal_sum makes it for problems with that structure and not the one-block one.
+std::unique_ptr<KktBackend> make_diagonal_sum_blocks_backend(const Options& options);
 
 }  // namespace qshape::solver

@@ -22,8 +22,8 @@ enum class BackendKind {
   dense,         // Eigen, dense LDL' of the full KKT matrix in NT-scaled variables (small problems)
   sparse_ldl,    // SuiteSparse AMD + LDL' of the sparse quasi-definite KKT matrix
   schur,         // SDPA/CSDP-style reduced Schur complement with dense Cholesky
-  diagonal_sum,  // one PSD block with diagonal-sum (Toeplitz) constraints: the reduced Q-filter
-                 // problem (diagonal_sum_structure.hpp)
+  diagonal_sum,  // PSD blocks with diagonal-sum (Toeplitz) constraints: the reduced Q-filter
+                 // problem, one block, or several with band bounds (diagonal_sum_structure.hpp)
   custom,        // Options::custom_backend builds it (e.g. a structured Q-filter backend)
 };
 
@@ -112,7 +112,8 @@ struct Options {
   BackendKind backend = BackendKind::automatic;
   KktBackendFactory custom_backend;  // required when backend == BackendKind::custom
   // What the caller knows of the problem's structure (BuiltProblem::structure of builder.hpp),
-  // or null (default). With backend == automatic a description of kind "diagonal_sum" selects
+  // or null (default). With backend == automatic a description of kind "diagonal_sum" (or
+  // "diagonal_sum_blocks") selects
   // BackendKind::diagonal_sum without detecting the structure again; automatic's dense fallback
   // stays. Other kinds are ignored.
   std::shared_ptr<const StructureDescription> known_structure;

@@ -192,7 +192,8 @@ std::string_view kind_of(const FrequencyBound& bound);
 std::vector<BoundCone> bound_cones(const FrequencyBound& bound, const QFilterSpec& spec);
 BoundLmis bound_lmis(const FrequencyBound& bound, const QFilterSpec& spec);
 // Whether any bound of the list owns LMIs (K::owns_lmis: the band kinds), without building them.
-// Such a problem has no diagonal-sum structure for the structured backend.
+// The reduced form writes the band kinds' Gram matrices as further diagonal-sum blocks
+// (qfilter_reduced_problem.hpp), the P form as LMIs.
 bool has_bound_lmis(const std::vector<FrequencyBound>& bounds);
 ConstraintCheck check_bound(const FrequencyBound& bound, const QFilterSpec& spec,
                             const TransferFunction& q);

@@ -13,8 +13,10 @@
 //       (measured 25-32 p n doubles at n_k 32-128 with p = 1024 and 2048) and (3p)^2 in the
 //       direct one, which the backend takes only while 3p is below about 1.2 n
 //       (DiagonalSumBackend::choose_cone_block_method);
-//   any other route (the P form, or the reduced form on a generic backend, where band bounds
-//   also put it):
+//   with band bounds on the same backend (several diagonal-sum blocks): 8 ((76 or 64) sum_b n_b^2
+//       + 3 r^2), each band adding blocks of orders L + 5 and L + 2 and r the rows of the dense
+//       Schur system, n + 3 p + (2 L + 9) per band;
+//   any other route (the P form, or the reduced form on a generic backend):
 //       8 (5 v^2 + 64 n^2) with v the number of variables (P form: L (L - 1) / 2 + L + 1; reduced:
 //       n (n + 1) / 2; plus (L + 3)^2 for each band bound's Gram matrices): the dense Schur
 //       complement or KKT matrix of order v and its factor;

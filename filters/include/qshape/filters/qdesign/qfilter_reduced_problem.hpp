@@ -31,8 +31,8 @@
 //
 // Conic problem (engine standard form, qshape/solver/problem.hpp):
 //   variables   x = svec(X), X of order n = L + 1 (the library's svec: lower triangle column
-//               by column, off-diagonal entries times sqrt(2)), then the Gram variables of the
-//               band bounds, if any (block "bounds[i].gram")
+//               by column, off-diagonal entries times sqrt(2)), then svec of the band bounds'
+//               Gram matrices, if any (blocks "bounds[i].y1", "bounds[i].y2")
 //   minimise    x_c = X(L, L)  (= gamma)
 //   subject to  rows 0 .. L-1:           diag_k(Y) - r_a(k) x_c = 0                   (KYP)
 //               next deg-beta rows:      the border lies in the range of the convolution by beta:
@@ -44,17 +44,19 @@
 //                                        (eps_i, Re(1 - F_nf K), Im(1 - F_nf K)) in SOC(3)  (19)
 //                                        with K = sum_j theta_j e^{-j w_i j}, theta = -T^+ J b,
 //                                        so these rows touch the border of X only.
-//               then: the band bounds' LMIs "bounds[i].y1", "bounds[i].y2" (the band kinds of
-//                                        frequency_bound.hpp), affine in theta = M b and their
-//                                        Gram variables. With them the problem has no
-//                                        diagonal-sum description (its structure is null) and
-//                                        is solved by a generic backend.
+//               then per band bound (the band kinds of frequency_bound.hpp): its Gram matrices
+//                                        Y1, Y2 as PSD blocks (cones 1, 2, .. before the bound
+//                                        cones) and the rows "bounds[i].gram[k]",
+//                                        "bounds[i].border[j]", "bounds[i].level" that tie them
+//                                        to theta = M b (band_gram_lmi.hpp). The problem then has
+//                                        several diagonal-sum blocks and carries a
+//                                        solver::DiagonalSumBlocksDescription instead.
 // T^+ = (C_beta' C_beta)^{-1} C_beta' is the fixed left inverse (theta = T^+ g exactly when g is in
 // the range of C_beta); for k_hinf C_beta = I and theta = -J b directly.
 // spec.lmi_form and spec.causality do not apply to this form (there is no P and no tap variable).
 // Built with solver::ProblemBuilder (qshape/solver/builder.hpp) under the names: block "X";
 // constraints "X" (its PSD cone), "kyp[k]", "range[r]", "causality[i]", "bounds[i][k]" (cone k of
-// bounds[i]); the built problem carries a solver::DiagonalSumDescription.
+// bounds[i]); the built problem carries a solver::DiagonalSumDescription (without band bounds).
 #include <Eigen/Core>
 
 #include <memory>
