@@ -1,16 +1,18 @@
-// Band bounds against the point list they replace: the paper's notch Q filter (26.4 kHz, f0 1 kHz,
-// bw 400 Hz, m 2, -50 dB at DC) with |Q| <= -50 dB above 11 kHz given three ways, side by side in
-// each iteration (the routes alternate which goes first):
+// Band bounds against the point lists they replace: the paper's notch Q filter (26.4 kHz, f0 1 kHz,
+// bw 400 Hz, m 2, -50 dB at DC) with |Q| <= -50 dB above 11 kHz and |Q| <= -30 dB on 6-8 kHz,
+// given three ways, side by side in each iteration (the routes alternate which goes first):
 //
-//   points     the point list of experiments/configs/paper.toml: 11, 12, 12.7 kHz and Nyquist
-//   one_band   q-band:11000-13200:-50
-//   two_bands  q-band:11000-12000:-50 and q-band:12000-13200:-50 (the same bound as two blocks)
+//   points     the point list of experiments/configs/paper.toml (11, 12, 12.7 kHz and Nyquist)
+//              and 6, 7, 8 kHz at -30 dB
+//   one_band   q-band:11000-13200:-50 and the three -30 dB points
+//   two_bands  q-band:11000-13200:-50 and q-band:6000-8000:-30
 //
-// Counters per route: wall seconds per design (design_optimal_qfilter with its defaults: the
-// point list on the structured backend, the bands on a generic one), iterations, and the ratios
-// band / points. not_ok counts designs that were not optimal or failed a verification check.
+// Counters per route: wall seconds per design (design_optimal_qfilter with its defaults: every
+// route on the structured backend, the bands as further diagonal-sum blocks), iterations, and the
+// ratios band / points. not_ok counts designs that were not optimal or failed a verification
+// check.
 //
-// Example: qfilter_band_bench --nk 8,16,24,32 --benchmark_out=/tmp/band.json
+// Example: qfilter_band_bench --nk 8,16,32,64,128 --benchmark_out=/tmp/band.json
 //          --benchmark_out_format=json
 #include <chrono>
 #include <string>
@@ -43,13 +45,19 @@ struct BandRoute {
 };
 
 void bench_band_routes(benchmark::State& state, int nk) {
+  const std::vector<qf::FrequencyBound> mid_points = {qf::QPointBound{6000.0, -30.0},
+                                                      qf::QPointBound{7000.0, -30.0},
+                                                      qf::QPointBound{8000.0, -30.0}};
+  std::vector<qf::FrequencyBound> points = mid_points;
+  for (const double hz : {11000.0, 12000.0, 12700.0, 13200.0})
+    points.push_back(qf::QPointBound{hz, -50.0});
+  std::vector<qf::FrequencyBound> one_band = mid_points;
+  one_band.push_back(qf::QBandBound{11000.0, 13200.0, -50.0});
   std::vector<BandRoute> routes = {
-      {"points",
-       band_bench_spec(nk, {qf::QPointBound{11000.0, -50.0}, qf::QPointBound{12000.0, -50.0},
-                            qf::QPointBound{12700.0, -50.0}, qf::QPointBound{13200.0, -50.0}})},
-      {"one_band", band_bench_spec(nk, {qf::QBandBound{11000.0, 13200.0, -50.0}})},
-      {"two_bands", band_bench_spec(nk, {qf::QBandBound{11000.0, 12000.0, -50.0},
-                                         qf::QBandBound{12000.0, 13200.0, -50.0}})},
+      {"points", band_bench_spec(nk, points)},
+      {"one_band", band_bench_spec(nk, one_band)},
+      {"two_bands", band_bench_spec(nk, {qf::QBandBound{6000.0, 8000.0, -30.0},
+                                         qf::QBandBound{11000.0, 13200.0, -50.0}})},
   };
   int round = 0;
   for (auto _ : state) {
@@ -77,7 +85,7 @@ void bench_band_routes(benchmark::State& state, int nk) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<int> nks = {8, 16, 24, 32};
+  std::vector<int> nks = {8, 16, 32, 64, 128};
   int iterations = 2;
   qshape::bench::BenchCommandLine command_line(
       "Band bounds against the point list they replace, side by side");
