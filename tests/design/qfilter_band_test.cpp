@@ -87,6 +87,24 @@ double band_grid_maximum(const QFilterSpec& spec, const Eigen::VectorXd& taps, b
   return peak;
 }
 
+// Every band bound of `spec` on the design's taps: the 2^18-point peak at most the bound times
+// (1 + 1e-7).
+void check_band_peaks(const QFilterSpec& spec, const QFilterDesign& d) {
+  for (const FrequencyBound& bound : spec.bounds) {
+    const auto* q = std::get_if<QBandBound>(&bound);
+    const auto* s = std::get_if<SensitivityBandBound>(&bound);
+    if (q == nullptr && s == nullptr) continue;
+    const double low = q ? q->low_hz : s->low_hz, high = q ? q->high_hz : s->high_hz;
+    const double limit = q ? q->limit() : s->limit();
+    const double peak = band_grid_maximum(spec, d.taps, s != nullptr, low, high);
+    INFO(describe(bound));
+    std::printf("    %s: 2^18-point peak %+.2e relative to the bound, %s\n",
+                describe(bound).c_str(), peak / limit - 1.0,
+                std::string(to_string(d.formulation)).c_str());
+    CHECK(peak <= limit * (1.0 + 1e-7));
+  }
+}
+
 // The relaxation: each band replaced by 64 (L + 1) point bounds of its kind, L the degree of E.
 QFilterSpec point_relaxation(const QFilterSpec& spec) {
   QFilterSpec out = spec;
@@ -140,20 +158,7 @@ TEST_CASE("band bounds hold on a 2^18-point grid and both formulations agree", "
                 reduced.gamma, p_form.gamma, (reduced.gamma - p_form.gamma) / p_form.gamma);
     // 2e-7: the sensitivity band's two forms stop 1.2e-7 apart at the engine's 1e-8 tolerances.
     CHECK(std::abs(reduced.gamma - p_form.gamma) <= 2e-7 * p_form.gamma);
-    for (const QFilterDesign* d : {&reduced, &p_form})
-      for (const FrequencyBound& bound : c.spec.bounds) {
-        const auto* q = std::get_if<QBandBound>(&bound);
-        const auto* s = std::get_if<SensitivityBandBound>(&bound);
-        if (q == nullptr && s == nullptr) continue;
-        const double low = q ? q->low_hz : s->low_hz, high = q ? q->high_hz : s->high_hz;
-        const double limit = q ? q->limit() : s->limit();
-        const double peak = band_grid_maximum(c.spec, d->taps, s != nullptr, low, high);
-        INFO(describe(bound));
-        std::printf("    %s: 2^18-point peak %+.2e relative to the bound, %s\n",
-                    describe(bound).c_str(), peak / limit - 1.0,
-                    std::string(to_string(d->formulation)).c_str());
-        CHECK(peak <= limit * (1.0 + 1e-7));
-      }
+    for (const QFilterDesign* d : {&reduced, &p_form}) check_band_peaks(c.spec, *d);
   }
 }
 
@@ -227,16 +232,7 @@ TEST_CASE("band bounds on the structured route, n_k 16 to 128: the grid, the rel
     REQUIRE(band.status == QFilterStatus::optimal);
     CHECK(band.solver_backend == "diagonal_sum");
     CHECK(band.verification.constraints_check == CheckOutcome::passed);
-    for (const FrequencyBound& bound : c.spec.bounds) {
-      const auto* q = std::get_if<QBandBound>(&bound);
-      const auto* s = std::get_if<SensitivityBandBound>(&bound);
-      if (q == nullptr && s == nullptr) continue;
-      const double low = q ? q->low_hz : s->low_hz, high = q ? q->high_hz : s->high_hz;
-      const double limit = q ? q->limit() : s->limit();
-      const double peak = band_grid_maximum(c.spec, band.taps, s != nullptr, low, high);
-      INFO(describe(bound));
-      CHECK(peak <= limit * (1.0 + 1e-7));
-    }
+    check_band_peaks(c.spec, band);
     // The relaxation on the one-block route (its point bounds are cones beside X).
     const QFilterSpec relaxed = point_relaxation(c.spec);
     // With thousands of point cones the engine ends almost_optimal (its reduced tolerances, 1e-6

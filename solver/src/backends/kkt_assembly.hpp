@@ -28,4 +28,29 @@ inline double smallest_pivot(const Eigen::LLT<Eigen::MatrixXd, Eigen::Lower>& fa
   return l.diagonal().array().square().minCoeff();
 }
 
+// The factorisation of the structured backends, whose reduced matrices are positive definite
+// without regularisation: first factor_with(0, reg.threshold) (K0 itself, so the engine's
+// refinement has nothing left to correct), then the requested regularisation dd = reg.dual and
+// its dynamic growth. factor_with(dd, pivot_threshold) returns false when it fails; `used` gets
+// the regularisation of the accepted attempt.
+template <class FactorWith>
+FactorStatus factor_exact_then_regularized(const Regularization& reg, Regularization& used,
+                                           FactorWith&& factor_with) {
+  if (factor_with(0.0, reg.threshold)) {
+    used = reg;
+    used.dual = 0.0;
+    used.primal = 0.0;
+    return FactorStatus::ok;
+  }
+  Regularization current = reg;
+  for (int attempt = 0;; ++attempt) {
+    if (factor_with(current.dual, current.threshold)) {
+      used = current;
+      return attempt == 0 ? FactorStatus::ok : FactorStatus::regularized;
+    }
+    if (!current.dynamic || attempt >= current.max_retries) return FactorStatus::failed;
+    current.grow();
+  }
+}
+
 }  // namespace qshape::solver::detail

@@ -41,23 +41,10 @@ FactorStatus DiagonalSumBackend::factor(const ConeScaling& scaling, const Regula
   if (!rows_) throw std::logic_error("diagonal_sum backend: factor() before analyze()");
   products_.set(scaling.psd(0));
   // The reduced matrices are positive definite without regularisation (A has full row rank and
-  // H > 0), so the first attempt solves K0 exactly and the engine's refinement has nothing left
-  // to correct; the requested regularisation, then its dynamic growth, are the fallbacks.
-  Regularization current = reg;
-  if (factor_with(scaling, 0.0, reg.threshold)) {
-    used_ = current;
-    used_.dual = 0.0;
-    used_.primal = 0.0;
-    return FactorStatus::ok;
-  }
-  for (int attempt = 0;; ++attempt) {
-    if (factor_with(scaling, current.dual, current.threshold)) {
-      used_ = current;
-      return attempt == 0 ? FactorStatus::ok : FactorStatus::regularized;
-    }
-    if (!current.dynamic || attempt >= current.max_retries) return FactorStatus::failed;
-    current.grow();
-  }
+  // H > 0).
+  return factor_exact_then_regularized(reg, used_, [&](double dd, double pivot_threshold) {
+    return factor_with(scaling, dd, pivot_threshold);
+  });
 }
 
 DiagonalSumBackend::ConeBlockMethod DiagonalSumBackend::choose_cone_block_method(

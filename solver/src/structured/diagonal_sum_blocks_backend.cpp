@@ -1,7 +1,5 @@
 #include "structured/diagonal_sum_blocks_backend.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 #include "backends/kkt_assembly.hpp"
@@ -54,23 +52,10 @@ FactorStatus DiagonalSumBlocksBackend::factor(const ConeScaling& scaling,
     else
       grams_[b]->compute(products_[b].v());
   }
-  // As in the one-block backend: exact first (the system is positive definite), then the
-  // requested regularisation and its dynamic growth.
-  if (factor_with(scaling, 0.0, reg.threshold)) {
-    used_ = reg;
-    used_.dual = 0.0;
-    used_.primal = 0.0;
-    return FactorStatus::ok;
-  }
-  Regularization current = reg;
-  for (int attempt = 0;; ++attempt) {
-    if (factor_with(scaling, current.dual, current.threshold)) {
-      used_ = current;
-      return attempt == 0 ? FactorStatus::ok : FactorStatus::regularized;
-    }
-    if (!current.dynamic || attempt >= current.max_retries) return FactorStatus::failed;
-    current.grow();
-  }
+  // Positive definite without regularisation while the rows are independent.
+  return factor_exact_then_regularized(reg, used_, [&](double dd, double pivot_threshold) {
+    return factor_with(scaling, dd, pivot_threshold);
+  });
 }
 
 bool DiagonalSumBlocksBackend::factor_with(const ConeScaling& scaling, double dd,
