@@ -309,6 +309,19 @@ TEST_CASE("the reduced form with band bounds has diagonal-sum blocks, one per Gr
   CHECK(d.verification.constraints.size() == 3);
   CHECK(d.verification.constraints_check == CheckOutcome::passed);
   CHECK(d.gamma == Approx(u.gamma).epsilon(1e-12));
+
+  // Without a notch at n_k 1, E has degree 1 and Y2 order 1: no blocks' structure, and the
+  // design goes to a generic backend.
+  QFilterSpec plain;
+  plain.sample_rate_hz = 26400.0;
+  plain.fir_order = 1;
+  plain.bounds = {QBandBound{11000, 13200, -20}};
+  const QFilterReducedProblem small = build_qfilter_reduced_problem(plain);
+  CHECK(small.structure == nullptr);
+  const QFilterDesign s = design_optimal_qfilter(plain, QFilterSolveOptions{});
+  INFO(s.message);
+  CHECK(has_design(s.status));
+  CHECK(s.solver_backend != "diagonal_sum");
 }
 
 TEST_CASE("a band that five taps cannot meet is infeasible, with a certificate",

@@ -243,7 +243,10 @@ QFilterReducedProblem build_qfilter_reduced_problem(const QFilterSpec& spec) {
     std::vector<solver::LinearExpression> theta;
     for (Index j = 0; j < n_taps; ++j) theta.push_back(border.combination(taps_from_border.row(j)));
     add_band_blocks(spec, theta, builder);
-    builder.set_structure(std::make_shared<solver::DiagonalSumBlocksDescription>());
+    // Y2 has the order of E's degree; of order 1 (E of degree 1, no notch) it has no border and
+    // the blocks' structure does not hold: a generic backend then solves the problem.
+    if (detail::band_fir_of_q(spec).constant.size() - 1 >= 2)
+      builder.set_structure(std::make_shared<solver::DiagonalSumBlocksDescription>());
   } else {
     builder.set_structure(std::make_shared<solver::DiagonalSumDescription>());
   }
