@@ -36,7 +36,9 @@ class BlockRowCollector {
 
   // Empty when every diagonal is complete and has one coefficient; `write` gets (k, tau).
   template <class Write>
-  std::string check(Index leading, const Write& write) const {
+  std::string check(Index leading, DiagonalsPerRow per_row, const Write& write) const {
+    if (per_row == DiagonalsPerRow::one && diagonals_.size() > 1)
+      return "its leading-block entries lie on more than one diagonal";
     for (const auto& [k, d] : diagonals_) {
       if (d.entries != leading - k)
         return fmt::format("it holds {} of the {} entries of diagonal {}", d.entries, leading - k,
@@ -63,7 +65,8 @@ DiagonalSumBlocksAnalysis mismatch(std::string why) {
 
 }  // namespace
 
-DiagonalSumBlocksAnalysis analyze_diagonal_sum_blocks(const ConicProblem& problem) {
+DiagonalSumBlocksAnalysis analyze_diagonal_sum_blocks(const ConicProblem& problem,
+                                                      DiagonalsPerRow diagonals) {
   DiagonalSumBlocksRows rows;
   const Index n_x = problem.num_variables();
   Index variables = 0;
@@ -162,7 +165,7 @@ DiagonalSumBlocksAnalysis analyze_diagonal_sum_blocks(const ConicProblem& proble
     for (std::size_t b = 0; b < rows.blocks.size(); ++b) {
       if (!touched[b]) continue;
       const std::string why =
-          collectors[b].check(rows.blocks[b].leading(), [&](Index k, double tau) {
+          collectors[b].check(rows.blocks[b].leading(), diagonals, [&](Index k, double tau) {
             triplets.emplace_back(static_cast<int>(r),
                                   static_cast<int>(rows.blocks[b].basis_offset + k), tau);
           });

@@ -43,6 +43,10 @@ struct DiagonalSumBlocksAnalysis {
   std::optional<DiagonalSumBlocksRows> rows;
   std::string mismatch;  // empty when rows is set
 };
-DiagonalSumBlocksAnalysis analyze_diagonal_sum_blocks(const ConicProblem& problem);
+// How many diagonals of a block's leading part one row may hold: any (this structure), or one
+// (the one-block structure of diagonal_sum_rows.hpp).
+enum class DiagonalsPerRow { any, one };
+DiagonalSumBlocksAnalysis analyze_diagonal_sum_blocks(
+    const ConicProblem& problem, DiagonalsPerRow diagonals = DiagonalsPerRow::any);
 
 }  // namespace qshape::solver::detail
