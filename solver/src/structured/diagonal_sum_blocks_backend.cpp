@@ -34,6 +34,12 @@ void DiagonalSumBlocksBackend::analyze(const ConicProblem& scaled_problem) {
   grams_ = std::move(grams);
   rows_ = std::move(analysis.rows);
   products_.assign(rows_->blocks.size(), PsdBlockProducts{});
+  block_rows_.clear();
+  block_rows_transposed_.clear();
+  for (const DiagonalSumBlock& block : rows_->blocks) {
+    block_rows_.push_back(rows_->rows.middleCols(block.basis_offset, block.basis_size()));
+    block_rows_transposed_.push_back(block_rows_.back().transpose());
+  }
   cone_offsets_.clear();
   Index offset = 0;
   for (const ConeSpec& cone : rows_->other_cones) {
@@ -65,11 +71,8 @@ bool DiagonalSumBlocksBackend::factor_with(const ConeScaling& scaling, double dd
   // C Gamma C' = sum_b C_b Gamma_b C_b' (C_b: the block's columns of C).
   Eigen::MatrixXd s = Eigen::MatrixXd::Zero(size, size);
   for (std::size_t b = 0; b < rows.blocks.size(); ++b) {
-    const DiagonalSumBlock& block = rows.blocks[b];
-    const SparseMatrix c_b = rows.rows.middleCols(block.basis_offset, block.basis_size());
-    const SparseMatrix c_b_t = c_b.transpose();
-    const Eigen::MatrixXd gamma_c = grams_[b]->matrix() * c_b_t;
-    s.noalias() += c_b * gamma_c;
+    const Eigen::MatrixXd gamma_c = grams_[b]->matrix() * block_rows_transposed_[b];
+    s.noalias() += block_rows_[b] * gamma_c;
   }
   for (std::size_t k = 0; k < rows.other_cones.size(); ++k) {
     const Eigen::MatrixXd h = scaling.dense_block(rows.blocks.size() + k, ScalingOperator::H);

@@ -49,6 +49,8 @@ class DiagonalSumBlocksBackend final : public KktBackend {
   std::optional<DiagonalSumBlocksRows> rows_;
   std::vector<std::unique_ptr<DiagonalSumGram>> grams_;  // FFT plans: not movable
   std::vector<PsdBlockProducts> products_;
+  std::vector<SparseMatrix> block_rows_;             // C_b: block b's columns of C
+  std::vector<SparseMatrix> block_rows_transposed_;  // C_b'
   std::vector<Index> cone_offsets_;  // first row of each other cone among the E rows
   Eigen::LLT<Eigen::MatrixXd> schur_factor_;
   Regularization used_;
