@@ -263,6 +263,19 @@ TEST_CASE("band bounds on the structured route, n_k 16 to 128: the grid, the rel
       std::printf("    CSDP on the P form %.10f (%.1e relative)\n", gamma_csdp,
                   (band.gamma - gamma_csdp) / gamma_csdp);
       CHECK(std::abs(band.gamma - gamma_csdp) <= 1e-7 * gamma_csdp);
+    } else if (csdp && c.spec.fir_order <= 96) {
+      // Above n_k 32 the P form is too large (O(L^2) free variables per band); CSDP solves the
+      // reduced form itself from its SDPA dual, one LMI per Gram block. At n_k 128 CSDP 6.2 stops
+      // "stuck at edge of primal feasibility" (and SDPA 7.3 with pFEAS) on this dual.
+      const QFilterReducedSdpaDual dual =
+          build_qfilter_reduced_sdpa_dual(build_qfilter_reduced_problem(c.spec));
+      const auto r = qshape::testing::run_csdp(dual.problem);
+      INFO("CSDP return code " << r.return_code);
+      REQUIRE(r.outcome == CsdpOutcome::solved);
+      const double gamma_csdp = dual.gamma(r.x);
+      std::printf("    CSDP on the reduced form's dual %.10f (%.1e relative)\n", gamma_csdp,
+                  (band.gamma - gamma_csdp) / gamma_csdp);
+      CHECK(std::abs(band.gamma - gamma_csdp) <= 1e-7 * gamma_csdp);
     }
   }
 }

@@ -346,21 +346,37 @@ Eigen::VectorXd QFilterReducedProblem::point(const Eigen::VectorXd& theta, doubl
 
 QFilterReducedSdpaDual build_qfilter_reduced_sdpa_dual(const QFilterReducedProblem& reduced) {
   const solver::ConicProblem& primal = reduced.problem;
-  if (has_bound_lmis(reduced.spec.bounds))
-    throw std::invalid_argument(
-        "reduced: band bounds are not supported by the SDPA dual export; export the P form "
-        "(build_qfilter_sdpa_problem) instead");
   const Index n_x = primal.num_variables();
   const Index n_y = primal.num_equalities();
-  const Index n_cones = static_cast<Index>(primal.cones.size()) - 1;
-  // The primal's PSD rows of G are -I with h = 0 (checked): its dual slack is Z itself.
-  if (primal.h.head(n_x).cwiseAbs().maxCoeff() != 0.0)
-    throw std::invalid_argument("reduced: h is not zero on the PSD cone");
-  for (Index i = 1; i <= n_cones; ++i)
-    if (primal.cones[static_cast<std::size_t>(i)].kind != ConeKind::second_order ||
-        primal.cones[static_cast<std::size_t>(i)].dim != 3)
+  // The primal's variables are the svec entries of its matrix variables (X, then each band's Y1
+  // and Y2), whose PSD cones lead with G = -I and h = 0 on their rows (checked): the dual slack
+  // of each block is Z_b itself. The other cones are SOC(3) (the point bounds).
+  std::vector<const solver::VariableBlock*> blocks;
+  for (const solver::VariableBlock& block : reduced.builder_layout.blocks)
+    if (block.is_matrix()) blocks.push_back(&block);
+  Index psd_rows = 0;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const solver::ConeSpec& cone = primal.cones.at(b);
+    if (cone.kind != ConeKind::psd || cone.dim != blocks[b]->matrix_order() ||
+        blocks[b]->offset() != psd_rows)
+      throw std::invalid_argument("reduced: cone " + std::to_string(b) +
+                                  " is not the PSD cone of matrix variable " + blocks[b]->name());
+    psd_rows += cone.size();
+  }
+  if (psd_rows != n_x) throw std::invalid_argument("reduced: variables outside the PSD blocks");
+  {
+    const solver::SparseMatrix g_psd = primal.G.topRows(psd_rows);
+    const solver::SparseMatrix minus_identity =
+        -Eigen::MatrixXd::Identity(psd_rows, n_x).sparseView();
+    if (g_psd.nonZeros() != psd_rows || (g_psd - minus_identity).norm() != 0.0 ||
+        primal.h.head(psd_rows).cwiseAbs().maxCoeff() != 0.0)
+      throw std::invalid_argument("reduced: G is not -I or h is not zero on the PSD cones");
+  }
+  const Index n_cones = static_cast<Index>(primal.cones.size() - blocks.size());
+  for (std::size_t i = blocks.size(); i < primal.cones.size(); ++i)
+    if (primal.cones[i].kind != ConeKind::second_order || primal.cones[i].dim != 3)
       throw std::invalid_argument("reduced: cone " + std::to_string(i) + " is not SOC(3)");
-  const solver::SparseMatrix g_soc = primal.G.bottomRows(primal.num_cone_rows() - n_x);
+  const solver::SparseMatrix g_soc = primal.G.bottomRows(primal.num_cone_rows() - psd_rows);
 
   solver::ProblemBuilder builder(primal.name +
                                  " (conic dual of the reduced form; optimal value = -gamma)");
@@ -374,50 +390,58 @@ QFilterReducedSdpaDual build_qfilter_reduced_sdpa_dual(const QFilterReducedProbl
   for (Index i = 0; i < n_y; ++i) objective.add_term(y[i], primal.b(i));
   for (Index i = 0; i < n_cones; ++i)
     for (Index k = 0; k < 3; ++k)
-      objective.add_term(z[static_cast<std::size_t>(i)][k], primal.h(n_x + 3 * i + k));
+      objective.add_term(z[static_cast<std::size_t>(i)][k], primal.h(psd_rows + 3 * i + k));
   builder.minimize(objective);
 
-  // Block 0: Z = smat(c + A'y + G_soc'z) >= 0, one term per multiplier: smat of its column.
-  const solver::VariableBlock& x = reduced.builder_layout.block("X");
-  const Index n = x.matrix_order();
-  std::vector<Index> row_of(static_cast<std::size_t>(n_x)), col_of(row_of.size());
-  std::vector<double> scale(row_of.size());  // d X_rc / d svec(X)_k
-  for (Index c = 0; c < n; ++c)
-    for (Index r = c; r < n; ++r) {
-      const auto k = static_cast<std::size_t>(x.svec_index(r, c));
-      row_of[k] = r;
-      col_of[k] = c;
-      scale[k] = x.entry(r, c).terms().begin()->second;
-    }
-  auto smat_of = [&](const auto& entries) {  // (svec index, value) pairs
-    std::vector<Triplet> t;
-    for (const auto& [k, v] : entries) {
-      const auto kk = static_cast<std::size_t>(k);
-      t.emplace_back(int(row_of[kk]), int(col_of[kk]), scale[kk] * v);
-      if (row_of[kk] != col_of[kk]) t.emplace_back(int(col_of[kk]), int(row_of[kk]), scale[kk] * v);
-    }
-    solver::SparseMatrix m(n, n);
-    m.setFromTriplets(t.begin(), t.end());
-    return m;
-  };
-  auto column = [](const solver::SparseMatrix& transposed, Index j) {
-    std::vector<std::pair<Index, double>> entries;
-    for (solver::SparseMatrix::InnerIterator it(transposed, j); it; ++it)
-      entries.emplace_back(it.row(), it.value());
-    return entries;
-  };
-  std::vector<std::pair<Index, double>> c_entries;
-  for (Index k = 0; k < n_x; ++k)
-    if (primal.c(k) != 0.0) c_entries.emplace_back(k, primal.c(k));
-  std::vector<solver::ProblemBuilder::SparseLmiTerm> terms;
-  const solver::SparseMatrix at = primal.A.transpose();
+  // One LMI per block b: Z_b = smat_b(c + A'y + G_soc'z) >= 0 (the rows of c + A'y + G_soc'z of
+  // b's svec entries), one term per multiplier that touches b: smat_b of its column there.
+  const solver::SparseMatrix at = primal.A.transpose();  // n_x x n_y, column i = row i of A
   const solver::SparseMatrix gt = g_soc.transpose();
-  for (Index i = 0; i < n_y; ++i) terms.push_back({y[i], smat_of(column(at, i))});
-  for (Index i = 0; i < n_cones; ++i)
-    for (Index k = 0; k < 3; ++k)
-      terms.push_back({z[static_cast<std::size_t>(i)][k], smat_of(column(gt, 3 * i + k))});
-  builder.add_lmi(smat_of(c_entries), terms, "Z");
-  // Blocks 1..: z_i = (t, u1, u2) in SOC(3) as [t + u1, u2; u2, t - u1] >= 0.
+  for (const solver::VariableBlock* block : blocks) {
+    const Index n = block->matrix_order(), offset = block->offset();
+    std::vector<Index> row_of(static_cast<std::size_t>(block->size())), col_of(row_of.size());
+    std::vector<double> scale(row_of.size());  // d X_rc / d svec(X)_k
+    for (Index c = 0; c < n; ++c)
+      for (Index r = c; r < n; ++r) {
+        const auto k = static_cast<std::size_t>(block->svec_index(r, c));
+        row_of[k] = r;
+        col_of[k] = c;
+        scale[k] = block->entry(r, c).terms().begin()->second;
+      }
+    // smat of the entries (global variable index, value) that fall in this block; null if none.
+    auto smat_of = [&](const std::vector<std::pair<Index, double>>& entries) {
+      std::vector<Triplet> t;
+      for (const auto& [global, v] : entries) {
+        if (global < offset || global >= offset + block->size()) continue;
+        const auto k = static_cast<std::size_t>(global - offset);
+        t.emplace_back(int(row_of[k]), int(col_of[k]), scale[k] * v);
+        if (row_of[k] != col_of[k]) t.emplace_back(int(col_of[k]), int(row_of[k]), scale[k] * v);
+      }
+      solver::SparseMatrix m(n, n);
+      m.setFromTriplets(t.begin(), t.end());
+      return m;
+    };
+    auto column = [](const solver::SparseMatrix& transposed, Index j) {
+      std::vector<std::pair<Index, double>> entries;
+      for (solver::SparseMatrix::InnerIterator it(transposed, j); it; ++it)
+        entries.emplace_back(it.row(), it.value());
+      return entries;
+    };
+    std::vector<std::pair<Index, double>> c_entries;
+    for (Index k = offset; k < offset + block->size(); ++k)
+      if (primal.c(k) != 0.0) c_entries.emplace_back(k, primal.c(k));
+    std::vector<solver::ProblemBuilder::SparseLmiTerm> terms;
+    auto add_term = [&](solver::Variable v, const std::vector<std::pair<Index, double>>& col) {
+      solver::SparseMatrix m = smat_of(col);
+      if (m.nonZeros() > 0) terms.push_back({v, std::move(m)});
+    };
+    for (Index i = 0; i < n_y; ++i) add_term(y[i], column(at, i));
+    for (Index i = 0; i < n_cones; ++i)
+      for (Index k = 0; k < 3; ++k)
+        add_term(z[static_cast<std::size_t>(i)][k], column(gt, 3 * i + k));
+    builder.add_lmi(smat_of(c_entries), terms, block->name() == "X" ? "Z" : "Z." + block->name());
+  }
+  // Blocks after them: z_i = (t, u1, u2) in SOC(3) as [t + u1, u2; u2, t - u1] >= 0.
   for (Index i = 0; i < n_cones; ++i) {
     const solver::VariableBlock& zi = z[static_cast<std::size_t>(i)];
     detail::add_soc3_as_lmi(zi[0], zi[1], zi[2], zi.name(), builder);

@@ -147,13 +147,13 @@ Eigen::MatrixXd reduced_certificate_lmi(const QFilterSpec& spec, const Eigen::Ve
 
 // The reduced problem in a form SDPA files can hold: its conic DUAL
 //     maximise -b'y - h'z  s.t.  A'y + G'z + c = 0,  z in K
-// with the PSD part Z = smat(c + A'y + sum_i G_i' z_i) of z eliminated (h = 0 on the PSD cone),
-// the variables u = (y, z_1, .., z_p) (equality multipliers, then 3 per magnitude cone), and each
-// SOC(3) z_i = (t, u1, u2) written as the 2x2 PSD block [t + u1, u2; u2, t - u1]. As an SDPA
-// problem it reads  minimise  b'y + sum_i h_i'z_i  s.t.  Z(u) >= 0, blocks(z_i) >= 0,  so its
-// optimal value is MINUS gamma (strong duality: the reduced problem is strictly feasible when the
-// specification is). No equality rows and no SOC cones: solver::io::write_sdpa accepts it.
-// Throws std::invalid_argument for a spec with band bounds (export the P form instead).
+// with the PSD parts Z_b = smat_b(c + A'y + sum_i G_i' z_i) of z eliminated (h = 0 on the PSD
+// cones), one LMI per matrix variable (X, then each band bound's Y1 and Y2), the variables
+// u = (y, z_1, .., z_p) (equality multipliers, then 3 per magnitude cone), and each SOC(3)
+// z_i = (t, u1, u2) written as the 2x2 PSD block [t + u1, u2; u2, t - u1]. As an SDPA problem it
+// reads  minimise  b'y + sum_i h_i'z_i  s.t.  Z_b(u) >= 0, blocks(z_i) >= 0,  so its optimal value
+// is MINUS gamma (strong duality: the reduced problem is strictly feasible when the specification
+// is). No equality rows and no SOC cones: solver::io::write_sdpa accepts it.
 struct QFilterReducedSdpaDual {
   solver::ConicProblem problem;
   solver::Index equality_multipliers = 0;  // y = u.head(this)
