@@ -168,6 +168,10 @@ py::dict design_dict(const QFilterSpec& spec, const QFilterDesign& d) {
     row["achieved_db"] = number_or_none(c.achieved_db);
     row["check"] = std::string(filters::to_string(c.outcome));
     if (c.band_hz) row["band_hz"] = band_list(*c.band_hz);
+    if (c.certificate != filters::CheckOutcome::not_applicable) {
+      row["certified_db"] = number_or_none(c.certified_db);
+      row["certificate"] = std::string(filters::to_string(c.certificate));
+    }
     constraints.append(row);
   }
   if (!has)

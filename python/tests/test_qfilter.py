@@ -143,6 +143,15 @@ def test_band_tuple_design_matches_command_line_band(qshape_cli):
     assert abs(design["gamma"] - cli["gamma"]) <= 1e-12 * cli["gamma"]
     assert design["constraints"][1]["band_hz"] == cli["constraints"][1]["band_hz"] == [
         11000.0, 13200.0]
+    # The bound the solver's Gram matrices prove: no lower than |Q| on a dense grid (scipy), and
+    # within the band's -50 dB (to the check's 1e-6 relative).
+    row = design["constraints"][1]
+    assert row["certificate"] == cli["constraints"][1]["certificate"] == "passed"
+    hz = np.linspace(11000.0, 13200.0, 20001)
+    _, q = scipy.signal.freqz(design["q_num"], design["q_den"], worN=hz, fs=26400.0)
+    assert 20 * np.log10(np.abs(q).max()) <= row["certified_db"] + 1e-9
+    assert row["certified_db"] <= -50.0 + 20 * np.log10(1 + 1e-6)
+    assert "certificate" not in design["constraints"][0]
 
 
 @pytest.mark.parametrize("bound, message", [

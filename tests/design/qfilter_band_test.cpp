@@ -89,19 +89,29 @@ double band_grid_maximum(const QFilterSpec& spec, const Eigen::VectorXd& taps, b
 
 // Every band bound of `spec` on the design's taps: the 2^18-point peak at most the bound times
 // (1 + 1e-7).
+// Each band's largest magnitude on 2^18 points is within the bound, and the band's Gram
+// certificate (the verification's, from the solver's Y1 and Y2) proves a bound that is at least
+// that peak (it holds at every frequency) and at most the bound.
 void check_band_peaks(const QFilterSpec& spec, const QFilterDesign& d) {
-  for (const FrequencyBound& bound : spec.bounds) {
+  REQUIRE(d.verification.constraints.size() == spec.bounds.size());
+  for (std::size_t j = 0; j < spec.bounds.size(); ++j) {
+    const FrequencyBound& bound = spec.bounds[j];
     const auto* q = std::get_if<QBandBound>(&bound);
     const auto* s = std::get_if<SensitivityBandBound>(&bound);
     if (q == nullptr && s == nullptr) continue;
     const double low = q ? q->low_hz : s->low_hz, high = q ? q->high_hz : s->high_hz;
     const double limit = q ? q->limit() : s->limit();
     const double peak = band_grid_maximum(spec, d.taps, s != nullptr, low, high);
+    const ConstraintCheck& check = d.verification.constraints[j];
+    const double certified = std::pow(10.0, check.certified_db / 20.0);
     INFO(describe(bound));
-    std::printf("    %s: 2^18-point peak %+.2e relative to the bound, %s\n",
-                describe(bound).c_str(), peak / limit - 1.0,
+    std::printf("    %s: 2^18-point peak %+.2e, certified %+.2e relative to the bound, %s\n",
+                describe(bound).c_str(), peak / limit - 1.0, certified / limit - 1.0,
                 std::string(to_string(d.formulation)).c_str());
     CHECK(peak <= limit * (1.0 + 1e-7));
+    CHECK(check.certificate == CheckOutcome::passed);
+    CHECK(certified >= peak * (1.0 - 1e-12));
+    CHECK(certified <= limit * (1.0 + 1e-6));
   }
 }
 
@@ -277,6 +287,68 @@ TEST_CASE("band bounds on the structured route, n_k 16 to 128: the grid, the rel
                   (band.gamma - gamma_csdp) / gamma_csdp);
       CHECK(std::abs(band.gamma - gamma_csdp) <= 1e-7 * gamma_csdp);
     }
+  }
+}
+
+TEST_CASE("a band's Gram certificate proves no more than holds", "[qfilter][band]") {
+  // The band proven by the solver's Y1, Y2 for other taps, or with broken Gram matrices: every
+  // certified bound stays at or above the true peak (2^18 points), and none passes a violated band.
+  const QFilterSpec spec =
+      band_spec(1000, 400, 2, 12, {QPointBound{0, -50}, QBandBound{11000, 13200, -50}});
+  const QFilterDesign design = design_optimal_qfilter(spec, QFilterSolveOptions{});
+  REQUIRE(design.status == QFilterStatus::optimal);
+  REQUIRE(design.band_certificates.size() == 1);
+  CHECK(design.band_certificates[0].bound == 1);
+  const double limit = std::get<QBandBound>(spec.bounds[1]).limit();
+  auto reverify = [&](QFilterDesign d) {
+    d.q = q_from_taps(spec.notch_numerator, spec.notch_denominator, spec.delay, d.taps,
+                      spec.sample_time());
+    verify_qfilter(spec, d, VerificationLevel::full);
+    const ConstraintCheck& c = d.verification.constraints[1];
+    const double peak = band_grid_maximum(spec, d.taps, false, 11000, 13200);
+    const double certified = std::pow(10.0, c.certified_db / 20.0);
+    std::printf("    peak %+.3e, certified %+.3e relative to the bound\n", peak / limit - 1.0,
+                certified / limit - 1.0);
+    CHECK(certified >= peak * (1.0 - 1e-12));
+    return std::pair{c.certificate, peak};
+  };
+  SECTION("the design itself") {
+    CHECK(reverify(design).first == CheckOutcome::passed);
+  }
+  SECTION("the taps of the design without the band") {
+    QFilterSpec points = spec;
+    points.bounds.pop_back();
+    QFilterDesign d = design;
+    d.taps = design_optimal_qfilter(points, QFilterSolveOptions{}).taps;
+    const auto [outcome, peak] = reverify(d);
+    CHECK(peak > limit * 1.01);
+    CHECK(outcome == CheckOutcome::failed);
+  }
+  SECTION("taps moved by 1e-4 of their norm") {
+    QFilterDesign d = design;
+    d.taps += 1e-4 * d.taps.norm() * Eigen::VectorXd::Ones(d.taps.size()).normalized();
+    CHECK(reverify(d).first == CheckOutcome::failed);
+  }
+  SECTION("Y2 zeroed: the coefficient identity no longer holds") {
+    QFilterDesign d = design;
+    d.band_certificates[0].y2.setZero();
+    CHECK(reverify(d).first == CheckOutcome::failed);
+  }
+  SECTION("Y1 shifted out of the cone") {
+    QFilterDesign d = design;
+    Eigen::MatrixXd& y1 = d.band_certificates[0].y1;
+    y1.diagonal().array() -= 1e-3 * y1.diagonal().maxCoeff();
+    CHECK(reverify(d).first == CheckOutcome::failed);
+  }
+  SECTION("matrices of the wrong order prove nothing") {
+    QFilterDesign d = design;
+    d.band_certificates[0].y2 = Eigen::MatrixXd::Identity(3, 3);
+    d.q = q_from_taps(spec.notch_numerator, spec.notch_denominator, spec.delay, d.taps,
+                      spec.sample_time());
+    verify_qfilter(spec, d, VerificationLevel::full);
+    CHECK(d.verification.constraints[1].certificate == CheckOutcome::failed);
+    CHECK(std::isinf(d.verification.constraints[1].certified_db));
+    CHECK(d.verification.constraints_check == CheckOutcome::failed);
   }
 }
 

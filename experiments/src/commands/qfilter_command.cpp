@@ -193,8 +193,13 @@ nlohmann::json to_json(const QFilterSpec& spec, const QFilterDesign& d, int smal
   const auto& v = d.verification;
   nlohmann::json constraints = nlohmann::json::array();
   // A band bound adds "band_hz": [f1, f2]; its "hz" is where the band's peak was found.
+  // With its Gram certificate also "certified_db" (the proven bound) and "certificate".
   auto with_band = [](nlohmann::json row, const filters::ConstraintCheck& c) {
     if (c.band_hz) row["band_hz"] = {(*c.band_hz)[0], (*c.band_hz)[1]};
+    if (c.certificate != filters::CheckOutcome::not_applicable) {
+      row["certified_db"] = json_number(c.certified_db);
+      row["certificate"] = std::string(filters::to_string(c.certificate));
+    }
     return row;
   };
   for (const auto& c : v.constraints)
@@ -281,12 +286,18 @@ void print_summary(const QFilterSpec& spec, const QFilterDesign& d, int smallest
             << std::setprecision(4) << decibels(v.hinf_sensitivity_factor) << " dB)\n";
   std::cout << "constraints:\n";
   for (const auto& c : v.constraints) {
-    std::cout << "  " << std::setw(16) << c.kind << std::setw(10) << c.hz << " Hz  limit "
+    std::cout << "  " << std::setw(16) << c.kind << " " << std::setw(10) << c.hz << " Hz  limit "
               << std::setw(8) << c.limit_db << " dB  achieved " << std::setw(9) << c.achieved_db
               << " dB  " << filters::to_string(c.outcome);
     if (c.band_hz)
       std::cout << "  (peak of the band " << filters::detail::format_bound_number((*c.band_hz)[0])
                 << "-" << filters::detail::format_bound_number((*c.band_hz)[1]) << " Hz)";
+    if (c.certificate != filters::CheckOutcome::not_applicable)
+      std::cout << "\n"
+                << std::setw(35) << ""
+                << "Gram certificate: <= " << std::setprecision(8) << c.certified_db
+                << std::setprecision(10) << " dB on the whole band  "
+                << filters::to_string(c.certificate);
     std::cout << "\n";
   }
   std::cout << "taps: " << d.taps.size() << ", Q numerator degree " << d.q.numerator().degree()

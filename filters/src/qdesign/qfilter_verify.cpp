@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "qdesign/band_certificate.hpp"
 #include "qdesign/magnitude_touchup.hpp"
 #include "qshape/filters/qdesign/qfilter_design.hpp"
 #include "qshape/filters/systems/norms.hpp"
@@ -357,6 +358,10 @@ void verify_qfilter(const QFilterSpec& spec, QFilterDesign& design, Verification
     all_ok = all_ok && c.outcome == CheckOutcome::passed;
     v.constraints.push_back(std::move(c));
   }
+  // What the solver's Gram matrices prove on each band, with these taps.
+  detail::check_band_certificates(spec, design, v.constraints);
+  for (const ConstraintCheck& c : v.constraints)
+    all_ok = all_ok && c.certificate != CheckOutcome::failed;
   v.constraints_check = spec.bounds.empty() ? CheckOutcome::not_applicable : outcome(all_ok);
   // Causality (15): the coefficients of z^0 .. z^-(m-1) of A_nf - B_nf K.
   if (has_taps) {
@@ -434,6 +439,8 @@ QFilterDesign design_from_solution(const QFilterConicProblem& built, QFilterStat
   design.taps = built.taps(x);
   design.gamma = built.gamma(x);
   design.p = built.p(x);
+  design.band_certificates =
+      detail::band_gram_certificates(built.spec, built.problem, built.builder_layout, x);
   finish_design(built.spec, design, verification);
   return design;
 }
@@ -448,6 +455,8 @@ QFilterDesign design_from_solution(const QFilterReducedProblem& built, QFilterSt
   design.taps = built.taps(x);
   design.gamma = built.gamma(x);
   design.p = built.p(x);
+  design.band_certificates =
+      detail::band_gram_certificates(built.spec, built.problem, built.builder_layout, x);
   finish_design(built.spec, design, verification);
   return design;
 }

@@ -4,6 +4,7 @@
 // with like.
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -91,6 +92,22 @@ struct ConstraintCheck {
   double limit_db = 0.0;                                // the bound in dB
   double achieved_db = 0.0;                             // 20 log10 of the bounded magnitude
   CheckOutcome outcome = CheckOutcome::not_applicable;  // magnitude <= bound (1 + 1e-6)
+  // A band bound with its Gram matrices (QFilterDesign::band_certificates): 20 log10 of the upper
+  // bound on the magnitude that they prove at every frequency of the band, with the design's taps
+  // (not a grid), and the check certified <= bound (1 + 1e-6). NaN and not_applicable otherwise.
+  double certified_db = std::numeric_limits<double>::quiet_NaN();
+  CheckOutcome certificate = CheckOutcome::not_applicable;
+};
+
+// A band bound's Gram matrices as the solver returned them: Y1 = [Y11, e; e', level] and Y2 of the
+// identity level |A|^2 - |E|^2 / level = S_(Y11 - e e' / level) + D S_Y2 (band_gram_lmi.hpp),
+// which proves the bound at every frequency of the band once Y11 - E E' / level and Y2 are PSD.
+struct BandGramCertificate {
+  // Index in spec.bounds of the band it proves. Bands of one kind and one level that overlap or
+  // touch are solved as one, their union, with its certificate at the first of them.
+  std::size_t bound = 0;
+  Eigen::MatrixXd y1;  // order L + 3
+  Eigen::MatrixXd y2;  // order L (0 x 0 when L = 0)
 };
 
 // Independent checks of a design: every number recomputed from the taps / Q, not taken from the
@@ -161,6 +178,9 @@ struct QFilterDesign {
   // violated bounds (19) exactly after the solve (0 when none was violated). ||K||_inf moved by
   // at most this much; the solver misses a bound by ~1e-10 absolute, which matters at -100 dB.
   double bound_restoration_l1 = 0.0;
+  // Optimal method with band bounds: one per solved band; verify_qfilter checks what they prove
+  // (ConstraintCheck::certified_db).
+  std::vector<BandGramCertificate> band_certificates;
   QFilterVerification verification;
 };
 
