@@ -89,7 +89,9 @@ MemoryEstimate estimate_solve_memory(const ConicProblem& problem, BackendKind ki
           kDouble * (3.0 * n * n + 2.0 * p * n + 2.0 * p * p + 12.0 * sizes.psd_order_squares);
       break;
     case BackendKind::diagonal_sum:
-      estimate.backend_bytes = kDouble * 24.0 * sizes.psd_order_squares;
+      // The blocks' products and Gram matrices, and the dense Schur system of the equality rows
+      // (with several blocks all of them; the matrix and its factor).
+      estimate.backend_bytes = kDouble * (24.0 * sizes.psd_order_squares + 2.0 * p * p);
       break;
     case BackendKind::custom:
       break;
