@@ -17,6 +17,7 @@
 #include "qshape/filters/qdesign/qfilter_problem.hpp"
 #include "qshape/filters/qdesign/qfilter_reduced_problem.hpp"
 #include "qshape/solver/diagonal_sum_structure.hpp"
+#include "qshape/solver/solve.hpp"
 
 using namespace qshape::filters;
 using qshape::testing::CsdpOutcome;
@@ -273,19 +274,33 @@ TEST_CASE("band bounds on the structured route, n_k 16 to 128: the grid, the rel
       std::printf("    CSDP on the P form %.10f (%.1e relative)\n", gamma_csdp,
                   (band.gamma - gamma_csdp) / gamma_csdp);
       CHECK(std::abs(band.gamma - gamma_csdp) <= 1e-7 * gamma_csdp);
-    } else if (csdp && c.spec.fir_order <= 96) {
-      // Above n_k 32 the P form is too large (O(L^2) free variables per band); CSDP solves the
-      // reduced form itself from its SDPA dual, one LMI per Gram block. At n_k 128 CSDP 6.2 stops
-      // "stuck at edge of primal feasibility" (and SDPA 7.3 with pFEAS) on this dual.
+    }
+    if (c.spec.fir_order > 32) {
+      // Above n_k 32 the P form is too large (O(L^2) free variables per band); the reduced form's
+      // SDPA dual (one LMI per Gram block) is solved instead, by the generic engine (its Schur
+      // backend, CSDP's direction) and by CSDP. At n_k 128 CSDP 6.2 stops "stuck at edge of primal
+      // feasibility" on it (and SDPA 7.3 with pFEAS).
       const QFilterReducedSdpaDual dual =
           build_qfilter_reduced_sdpa_dual(build_qfilter_reduced_problem(c.spec));
-      const auto r = qshape::testing::run_csdp(dual.problem);
-      INFO("CSDP return code " << r.return_code);
-      REQUIRE(r.outcome == CsdpOutcome::solved);
-      const double gamma_csdp = dual.gamma(r.x);
-      std::printf("    CSDP on the reduced form's dual %.10f (%.1e relative)\n", gamma_csdp,
-                  (band.gamma - gamma_csdp) / gamma_csdp);
-      CHECK(std::abs(band.gamma - gamma_csdp) <= 1e-7 * gamma_csdp);
+      qshape::solver::Options generic;
+      generic.backend = qshape::solver::BackendKind::schur;
+      generic.psd_direction = qshape::solver::PsdDirection::hkm_dual;
+      const qshape::solver::SolveResult g = qshape::solver::solve(dual.problem, generic);
+      INFO(g.message);
+      REQUIRE(g.status == qshape::solver::SolverStatus::optimal);
+      const double gamma_generic = dual.gamma(g.x);
+      std::printf("    generic engine on the reduced form's dual %.10f (%.1e relative)\n",
+                  gamma_generic, (band.gamma - gamma_generic) / gamma_generic);
+      CHECK(std::abs(band.gamma - gamma_generic) <= 1e-7 * gamma_generic);
+      if (csdp && c.spec.fir_order <= 96) {
+        const auto r = qshape::testing::run_csdp(dual.problem);
+        INFO("CSDP return code " << r.return_code);
+        REQUIRE(r.outcome == CsdpOutcome::solved);
+        const double gamma_csdp = dual.gamma(r.x);
+        std::printf("    CSDP on the reduced form's dual %.10f (%.1e relative)\n", gamma_csdp,
+                    (band.gamma - gamma_csdp) / gamma_csdp);
+        CHECK(std::abs(band.gamma - gamma_csdp) <= 1e-7 * gamma_csdp);
+      }
     }
   }
 }
