@@ -132,11 +132,20 @@ int KktSolver::solve(const KktVector& r, KktVector& d) {
   }
   backend_.solve(r.x, r.y, r.z, d.x, d.y, d.z);
   const double target = options_.refinement_rel_tol * (1.0 + norm_inf(r));
+  const bool x_rows_exact = backend_.primal_recovery() == PrimalRecovery::from_exact_rows;
   double residual_norm = 0.0;
   const int steps = refine(
       options_, target, d, residual_norm,
       [&](const KktVector& e, KktVector& c) {
-        backend_.solve(e.x, e.y, e.z, c.x, c.y, c.z);
+        // As in solve_without_x: a backend that recovers dx from its exact rows (G invertible
+        // there) forms dz on them from the x rows, whose residual is then rounding; within
+        // target they are left out of the correction, which saves the diagonal-sum blocks
+        // backend its products H_b rx~_b (two GEMMs per block). Other backends' x rows are
+        // corrected as they are: truss2 on the Schur backend ends almost_optimal without.
+        if (x_rows_exact && e.x.lpNorm<Eigen::Infinity>() <= target)
+          backend_.solve(Vector::Zero(e.x.size()), e.y, e.z, c.x, c.y, c.z);
+        else
+          backend_.solve(e.x, e.y, e.z, c.x, c.y, c.z);
         return true;
       },
       [&](const KktVector& candidate, KktVector& e) { residual(r, candidate, e); });
