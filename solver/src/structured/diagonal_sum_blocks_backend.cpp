@@ -68,11 +68,13 @@ bool DiagonalSumBlocksBackend::factor_with(const ConeScaling& scaling, double dd
                                            double pivot_threshold) {
   const DiagonalSumBlocksRows& rows = *rows_;
   const Index size = rows.rows.rows();
-  // C Gamma C' = sum_b C_b Gamma_b C_b' (C_b: the block's columns of C).
-  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(size, size);
+  // C Gamma C' = sum_b C_b Gamma_b C_b' (C_b: the block's columns of C). The buffers stay from
+  // one factorisation to the next: fresh ones of this size are pages the kernel must zero.
+  Eigen::MatrixXd& s = schur_matrix_;
+  s.setZero(size, size);
   for (std::size_t b = 0; b < rows.blocks.size(); ++b) {
-    const Eigen::MatrixXd gamma_c = grams_[b]->matrix() * block_rows_transposed_[b];
-    s.noalias() += block_rows_[b] * gamma_c;
+    gamma_c_.noalias() = grams_[b]->matrix() * block_rows_transposed_[b];
+    s.noalias() += block_rows_[b] * gamma_c_;
   }
   for (std::size_t k = 0; k < rows.other_cones.size(); ++k) {
     const Eigen::MatrixXd h = scaling.dense_block(rows.blocks.size() + k, ScalingOperator::H);

@@ -52,6 +52,8 @@ class DiagonalSumBlocksBackend final : public KktBackend {
   std::vector<SparseMatrix> block_rows_;             // C_b: block b's columns of C
   std::vector<SparseMatrix> block_rows_transposed_;  // C_b'
   std::vector<Index> cone_offsets_;  // first row of each other cone among the E rows
+  Eigen::MatrixXd schur_matrix_;     // factor_with's workspaces
+  Eigen::MatrixXd gamma_c_;
   Eigen::LLT<Eigen::MatrixXd> schur_factor_;
   Regularization used_;
 };
