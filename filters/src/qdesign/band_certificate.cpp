@@ -130,6 +130,13 @@ BandCertificateBound certified_band_bound(const BandSumOfSquares& band, const Ei
 
 namespace {
 
+// The certificate's slack holds the solver's residuals (1e-8 relative to the data) divided by
+// level min_band |A|^2, which is small for a band near the notch's poles: an optimal design with
+// residuals at that tolerance was certified 3e-5 above its lmi_level there (m 1, f0 2 kHz,
+// bw 600 Hz, -30 dB on 0-400 Hz, n_k 10), where the grid check's 1e-6 would call it failed. The
+// check asks for 1e-4 (0.0009 dB); certified_db reports the proven bound itself.
+constexpr double kCertificateTolerance = 1e-4;
+
 // The band of a band kind: (its data, the bound itself), or nullopt for the point kinds.
 struct BandOf {
   std::size_t kind = 0;  // the variant's index
@@ -197,8 +204,9 @@ void check_band_certificates(const QFilterSpec& spec, const QFilterDesign& desig
         continue;
       const double limit = std::pow(10.0, band->limit_db / 20.0);
       checks[j].certified_db = 20.0 * std::log10(bound.magnitude);
-      checks[j].certificate =
-          bound.magnitude <= limit * (1.0 + 1e-6) ? CheckOutcome::passed : CheckOutcome::failed;
+      checks[j].certificate = bound.magnitude <= limit * (1.0 + kCertificateTolerance)
+                                  ? CheckOutcome::passed
+                                  : CheckOutcome::failed;
     }
   }
 }

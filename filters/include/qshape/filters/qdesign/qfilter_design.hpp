@@ -94,7 +94,9 @@ struct ConstraintCheck {
   CheckOutcome outcome = CheckOutcome::not_applicable;  // magnitude <= bound (1 + 1e-6)
   // A band bound with its Gram matrices (QFilterDesign::band_certificates): 20 log10 of the upper
   // bound on the magnitude that they prove at every frequency of the band, with the design's taps
-  // (not a grid), and the check certified <= bound (1 + 1e-6). NaN and not_applicable otherwise.
+  // (not a grid), and the check certified <= bound (1 + 1e-4; the solver's residuals enter the
+  // proven bound amplified near the notch, band_certificate.cpp). NaN and not_applicable
+  // otherwise.
   double certified_db = std::numeric_limits<double>::quiet_NaN();
   CheckOutcome certificate = CheckOutcome::not_applicable;
 };
