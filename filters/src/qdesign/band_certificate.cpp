@@ -76,6 +76,35 @@ double min_squared_magnitude(const Polynomial& a, double w1, double w2, int poin
   return least - slope * 0.5 * (w2 - w1) / (points - 1);
 }
 
+// The certificate's slack holds the solver's residuals (1e-8 relative to the data) divided by
+// level min_band |A|^2, which is small for a band near the notch's poles: an optimal design with
+// residuals at that tolerance was certified 3e-5 above its lmi_level there (m 1, f0 2 kHz,
+// bw 600 Hz, -30 dB on 0-400 Hz, n_k 10), where the grid check's 1e-6 would call it failed. The
+// check asks for 1e-4 (0.0009 dB); certified_db reports the proven bound itself.
+constexpr double kCertificateTolerance = 1e-4;
+
+// The kind (the variant's index), edges and level of a band bound; nullopt for a point bound.
+struct BandOf {
+  std::size_t kind = 0;  // the variant's index
+  double low_hz = 0.0, high_hz = 0.0, limit_db = 0.0;
+};
+std::optional<BandOf> band_of(const FrequencyBound& bound) {
+  return std::visit(
+      [&](const auto& b) -> std::optional<BandOf> {
+        using Kind = std::decay_t<decltype(b)>;
+        if constexpr (std::is_same_v<Kind, QBandBound> ||
+                      std::is_same_v<Kind, SensitivityBandBound>)
+          return BandOf{bound.index(), b.low_hz, b.high_hz, b.limit_db};
+        return std::nullopt;
+      },
+      bound);
+}
+
+BandSumOfSquares sum_of_squares(const FrequencyBound& bound, const QFilterSpec& spec) {
+  if (const auto* q = std::get_if<QBandBound>(&bound)) return band_sum_of_squares(*q, spec);
+  return band_sum_of_squares(std::get<SensitivityBandBound>(bound), spec);
+}
+
 }  // namespace
 
 BandCertificateBound certified_band_bound(const BandSumOfSquares& band, const Eigen::VectorXd& taps,
@@ -127,39 +156,6 @@ BandCertificateBound certified_band_bound(const BandSumOfSquares& band, const Ei
       out.border_change / std::sqrt(min_a2);
   return out;
 }
-
-namespace {
-
-// The certificate's slack holds the solver's residuals (1e-8 relative to the data) divided by
-// level min_band |A|^2, which is small for a band near the notch's poles: an optimal design with
-// residuals at that tolerance was certified 3e-5 above its lmi_level there (m 1, f0 2 kHz,
-// bw 600 Hz, -30 dB on 0-400 Hz, n_k 10), where the grid check's 1e-6 would call it failed. The
-// check asks for 1e-4 (0.0009 dB); certified_db reports the proven bound itself.
-constexpr double kCertificateTolerance = 1e-4;
-
-// The band of a band kind: (its data, the bound itself), or nullopt for the point kinds.
-struct BandOf {
-  std::size_t kind = 0;  // the variant's index
-  double low_hz = 0.0, high_hz = 0.0, limit_db = 0.0;
-};
-std::optional<BandOf> band_of(const FrequencyBound& bound) {
-  return std::visit(
-      [&](const auto& b) -> std::optional<BandOf> {
-        using Kind = std::decay_t<decltype(b)>;
-        if constexpr (std::is_same_v<Kind, QBandBound> ||
-                      std::is_same_v<Kind, SensitivityBandBound>)
-          return BandOf{bound.index(), b.low_hz, b.high_hz, b.limit_db};
-        return std::nullopt;
-      },
-      bound);
-}
-
-BandSumOfSquares sum_of_squares(const FrequencyBound& bound, const QFilterSpec& spec) {
-  if (const auto* q = std::get_if<QBandBound>(&bound)) return band_sum_of_squares(*q, spec);
-  return band_sum_of_squares(std::get<SensitivityBandBound>(bound), spec);
-}
-
-}  // namespace
 
 std::vector<BandGramCertificate> band_gram_certificates(const QFilterSpec& spec,
                                                         const solver::ConicProblem& problem,

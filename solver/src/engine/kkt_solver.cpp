@@ -141,7 +141,8 @@ int KktSolver::solve(const KktVector& r, KktVector& d) {
         // there) forms dz on them from the x rows, whose residual is then rounding; within
         // target they are left out of the correction, which saves the diagonal-sum blocks
         // backend its products H_b rx~_b (two GEMMs per block). Other backends' x rows are
-        // corrected as they are: truss2 on the Schur backend ends almost_optimal without.
+        // corrected as they are: with them left out too, SDPLIB truss2 on the Schur backend
+        // ended almost_optimal.
         if (x_rows_exact && e.x.lpNorm<Eigen::Infinity>() <= target)
           backend_.solve(Vector::Zero(e.x.size()), e.y, e.z, c.x, c.y, c.z);
         else
