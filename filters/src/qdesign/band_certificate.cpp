@@ -20,10 +20,18 @@ using Index = Eigen::Index;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // The sum of the k-th subdiagonal of the symmetric m.
-double diagonal_sum(const Eigen::MatrixXd& m, Index k) {
+double diagonal_sum(const Eigen::Ref<const Eigen::MatrixXd>& m, Index k) {
   double s = 0.0;
   for (Index j = 0; j + k < m.rows(); ++j) s += m(j + k, j);
   return s;
+}
+
+// r_A(k) = sum_j a_j a_{j+k}.
+double autocorrelation(const Polynomial& a, Index k) {
+  double r = 0.0;
+  for (Index j = 0; j + k < static_cast<Index>(a.size()); ++j)
+    r += a[static_cast<std::size_t>(j)] * a[static_cast<std::size_t>(j + k)];
+  return r;
 }
 
 // A small delta >= 0 with g + delta I passing a Cholesky factorisation: 0, or the first of
@@ -60,12 +68,8 @@ double psd_shift(const Eigen::MatrixXd& g) {
 double min_squared_magnitude(const Polynomial& a, double w1, double w2, int points) {
   const Index d = static_cast<Index>(a.size());
   double slope = 0.0;
-  for (Index k = 1; k < d; ++k) {
-    double r = 0.0;
-    for (Index j = 0; j + k < d; ++j)
-      r += a[static_cast<std::size_t>(j)] * a[static_cast<std::size_t>(j + k)];
-    slope += 2.0 * static_cast<double>(k) * std::abs(r);
-  }
+  for (Index k = 1; k < d; ++k)
+    slope += 2.0 * static_cast<double>(k) * std::abs(autocorrelation(a, k));
   double least = kInfinity;
   for (int i = 0; i < points; ++i) {
     const double w = w1 + (w2 - w1) * i / (points - 1);
@@ -133,14 +137,10 @@ BandCertificateBound certified_band_bound(const BandSumOfSquares& band, const Ei
   auto s2_at = [&](Index q) { return q < L ? s2(q) : 0.0; };  // s2_q, q >= 0
   double residual = 0.0;
   for (Index k = 0; k < n1; ++k) {
-    double r_a = 0.0;
-    for (Index j = 0; j + k < static_cast<Index>(band.a.size()); ++j)
-      r_a += band.a[static_cast<std::size_t>(j)] * band.a[static_cast<std::size_t>(j + k)];
     double d_s2 = 0.0;  // (d * s2)_k = sum_{t=-2..2} d_|t| s2_|k-t|
     for (Index t = -2; t <= 2; ++t) d_s2 += d[std::abs(t)] * s2_at(std::abs(k - t));
-    double y11_sum = 0.0;  // diag_k(Y11)
-    for (Index j = 0; j + k < n1; ++j) y11_sum += y1(j + k, j);
-    const double rho = band.level * r_a - y11_sum - d_s2;
+    const double rho =
+        band.level * autocorrelation(band.a, k) - diagonal_sum(y1.topLeftCorner(n1, n1), k) - d_s2;
     residual += (k == 0 ? 1.0 : 2.0) * std::abs(rho);
   }
   out.identity_residual = residual;
