@@ -16,7 +16,7 @@
 namespace qshape::filters::detail {
 namespace {
 
-using Index = Eigen::Index;
+using solver::Index;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // The sum of the k-th subdiagonal of the symmetric m.
@@ -24,14 +24,6 @@ double diagonal_sum(const Eigen::Ref<const Eigen::MatrixXd>& m, Index k) {
   double s = 0.0;
   for (Index j = 0; j + k < m.rows(); ++j) s += m(j + k, j);
   return s;
-}
-
-// r_A(k) = sum_j a_j a_{j+k}.
-double autocorrelation(const Polynomial& a, Index k) {
-  double r = 0.0;
-  for (Index j = 0; j + k < static_cast<Index>(a.size()); ++j)
-    r += a[static_cast<std::size_t>(j)] * a[static_cast<std::size_t>(j + k)];
-  return r;
 }
 
 // A small delta >= 0 with g + delta I passing a Cholesky factorisation: 0, or the first of

@@ -39,14 +39,6 @@ struct BandWeight {
   }
 };
 
-// r_A(k) = sum_j a_j a_{j+k}.
-double autocorrelation(const Polynomial& a, Index k) {
-  double r = 0.0;
-  for (Index j = 0; j + k < static_cast<Index>(a.size()); ++j)
-    r += a[static_cast<std::size_t>(j)] * a[static_cast<std::size_t>(j + k)];
-  return r;
-}
-
 void check_band(const BandFir& e, const Polynomial& a) {
   const Index L = e.constant.size() - 1;
   if (L < 0 || e.taps.rows() != L + 1)
@@ -61,6 +53,13 @@ Index band_fir_length(const QFilterSpec& spec) {
 }
 
 }  // namespace
+
+double autocorrelation(const Polynomial& a, solver::Index k) {
+  double r = 0.0;
+  for (Index j = 0; j + k < static_cast<Index>(a.size()); ++j)
+    r += a[static_cast<std::size_t>(j)] * a[static_cast<std::size_t>(j + k)];
+  return r;
+}
 
 BandFir band_fir_of_q(const QFilterSpec& spec) {
   const Index length = band_fir_length(spec);

@@ -36,6 +36,9 @@ struct BandFir {
   Eigen::MatrixXd taps;      // (L + 1) x (nk + 1)
 };
 
+// r_A(k) = sum_j a_j a_{j+k}, the autocorrelation of A's coefficients (0 for k > deg A).
+double autocorrelation(const Polynomial& a, solver::Index k);
+
 // E = A_nf - B_nf K (for |Q|) or B_nf K (for |1 - z^-m Q|), zero-padded to deg A_nf.
 BandFir band_fir_of_q(const QFilterSpec& spec);
 BandFir band_fir_of_sensitivity(const QFilterSpec& spec);
